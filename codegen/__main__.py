@@ -1,0 +1,6 @@
+"""``python -m codegen``: regenerate generated/ and build the FMUs."""
+import sys
+
+from .cli import main
+
+sys.exit(main())

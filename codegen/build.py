@@ -1,0 +1,103 @@
+"""Stage 3 of code generation: compile the C and pack the FMUs.
+
+* ``build/libmrpquad.so``: every generated function, default visibility, for
+  direct calls from Python (:mod:`codegen.clib`) or linking into other code;
+* ``build/<FMU>.fmu``: ``modelDescription.xml``, ``binaries/<platform>/`` and
+  ``sources/`` (so any FMI tool can rebuild the binary on another platform).
+
+The hand-written FMU layer is compiled with ``-Wall -Wextra -Wpedantic
+-Werror``; the CasADi-generated files with the same flags plus
+``-Wno-unused-parameter`` (CasADi's calling convention passes ``iw``, ``w``
+and ``mem`` to every function, used or not).  FMU binaries are built with
+``-fvisibility=hidden`` so that only the ``fmi2*`` functions are exported.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+import zipfile
+from pathlib import Path
+
+import fmpy
+
+from . import fmus as fmu_specs
+from .generate import fmu_source_paths
+
+STRICT = ["-std=c99", "-O2", "-fPIC", "-Wall", "-Wextra", "-Wpedantic", "-Werror"]
+CASADI = STRICT + ["-Wno-unused-parameter"]
+ZIP_DATE = (1980, 1, 1, 0, 0, 0)  # fixed: the archive does not change from run to run
+
+
+class BuildError(RuntimeError):
+    """The C compiler is missing or failed; the message says which and why."""
+
+
+def compiler() -> str:
+    cc = os.environ.get("CC", "cc")
+    path = shutil.which(cc)
+    if path is None:
+        raise BuildError(f"C compiler {cc!r} not found: install gcc (or clang) or set CC")
+    return path
+
+
+def _run(cmd: list[str]) -> None:
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True)
+    except OSError as exc:
+        raise BuildError(f"cannot run {cmd[0]}: {exc}") from None
+    if r.returncode != 0:
+        first = (r.stderr.strip() or r.stdout.strip()).splitlines()
+        detail = "\n".join(first[:20])
+        raise BuildError(f"{Path(cmd[0]).name} failed (exit {r.returncode}) on "
+                         f"{cmd[-1] if cmd[-1].endswith('.c') else 'link'}:\n{detail}")
+
+
+def _compile(sources: list[Path], include: list[Path], out: Path, hidden: bool) -> None:
+    cc = compiler()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        objs = []
+        for src in sources:
+            flags = CASADI if src.name.startswith("mrpquad_") else STRICT
+            if hidden:
+                flags = flags + ["-fvisibility=hidden"]
+            obj = Path(tmp) / (src.stem + ".o")
+            _run([cc, *flags, *[f"-I{d}" for d in include], "-c", "-o", str(obj), str(src)])
+            objs.append(str(obj))
+        _run([cc, "-shared", "-o", str(out), *objs, "-lm"])
+
+
+def build_library(gen: Path, build: Path) -> Path:
+    """Compile every generated function into ``build/libmrpquad.so``."""
+    out = build / ("libmrpquad" + fmpy.sharedLibraryExtension)
+    _compile(sorted((gen / "c").glob("mrpquad_*.c")), [gen / "c"], out, hidden=False)
+    return out
+
+
+def build_fmu(spec: fmu_specs.FmuSpec, gen: Path, build: Path) -> Path:
+    """Compile and pack one FMU into ``build/<identifier>.fmu``."""
+    files = fmu_source_paths(spec, gen)
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp) / "sources"
+        src.mkdir()
+        for name, path in files.items():
+            shutil.copyfile(path, src / name)
+        binary = Path(tmp) / "binaries" / fmpy.platform / (spec.identifier
+                                                           + fmpy.sharedLibraryExtension)
+        _compile([src / n for n in files if n.endswith(".c")], [src], binary, hidden=True)
+        out = build / f"{spec.identifier}.fmu"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        entries = [("modelDescription.xml", gen / spec.identifier / "modelDescription.xml"),
+                   (f"binaries/{fmpy.platform}/{binary.name}", binary)]
+        entries += [(f"sources/{n}", src / n) for n in sorted(files)]
+        partial = out.with_suffix(".fmu.part")
+        with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as zf:
+            for arcname, path in entries:
+                info = zipfile.ZipInfo(arcname, ZIP_DATE)
+                info.compress_type = zipfile.ZIP_DEFLATED
+                info.external_attr = 0o644 << 16
+                zf.writestr(info, path.read_bytes())
+        partial.replace(out)  # never leave a half-written FMU behind
+    return out

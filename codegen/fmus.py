@@ -1,0 +1,112 @@
+"""What each FMU is: its variables (derived from the model's tables), its model
+C file and the generated CasADi modules it is built from.
+
+The value references follow the order of :attr:`FmuSpec.variables`, Reals and
+Integers counted separately, so they are stable as long as the tables are.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from model import params, plant
+
+#: unit of the time derivative of a quantity of the given unit
+DERIVATIVE_UNITS = {"m": "m/s", "m/s": "m/s2", "1": "1/s", "rad/s": "rad/s2"}
+
+
+@dataclass(frozen=True)
+class Var:
+    name: str
+    type: str            # "Real" | "Integer"
+    causality: str       # "parameter" | "input" | "output" | "local"
+    variability: str     # "fixed" | "continuous"
+    kind: str            # C storage: STATE | DERIV | INPUT | PARAM | OUTPUT
+    index: int           # index within that storage
+    unit: str
+    description: str
+    start: float | None = None
+    initial: str | None = None
+    lower: float | None = None
+    upper: float | None = None
+    derivative_of: str | None = None
+
+
+@dataclass(frozen=True)
+class FmuSpec:
+    identifier: str
+    description: str
+    model_c: str                     # hand-written hooks in codegen/c/
+    casadi_modules: tuple[str, ...]  # generated/c/mrpquad_<module>.c it needs
+    model_exchange: bool
+    variables: tuple[Var, ...]
+    nz: int = 0
+    ny: int = 0
+    default_step: float = 1e-3
+    default_stop: float = 10.0
+    extra_defines: dict = field(default_factory=dict)
+
+    @property
+    def reals(self) -> list[Var]:
+        return [v for v in self.variables if v.type == "Real"]
+
+    @property
+    def integers(self) -> list[Var]:
+        return [v for v in self.variables if v.type == "Integer"]
+
+    def value_reference(self, name: str) -> int:
+        v = self.var(name)
+        same = self.reals if v.type == "Real" else self.integers
+        return same.index(v)
+
+    def var(self, name: str) -> Var:
+        for v in self.variables:
+            if v.name == name:
+                return v
+        raise KeyError(f"{self.identifier} has no variable {name!r}")
+
+
+def _state_vars(start: dict[str, float] | None = None) -> list[Var]:
+    start = start or {}
+    return [Var(s.name, "Real", "output", "continuous", "STATE", i, s.unit, s.description,
+                start=start.get(s.name, 0.0), initial="exact")
+            for i, s in enumerate(plant.STATES)]
+
+
+def _derivative_vars() -> list[Var]:
+    return [Var(f"der({s.name})", "Real", "local", "continuous", "DERIV", i,
+                DERIVATIVE_UNITS[s.unit], f"time derivative of {s.name}",
+                derivative_of=s.name)
+            for i, s in enumerate(plant.STATES)]
+
+
+def _input_vars() -> list[Var]:
+    return [Var(s.name, "Real", "input", "continuous", "INPUT", i, s.unit, s.description,
+                start=0.0)
+            for i, s in enumerate(plant.INPUTS)]
+
+
+def _param_vars(fmu: str) -> list[Var]:
+    out = []
+    for p in params.for_fmu(fmu):
+        out.append(Var(p.name, p.type, "parameter", "fixed", "PARAM", params.INDEX[p.name],
+                       p.unit, f"{p.description} ({p.bounds_text}; {p.source})",
+                       start=p.default, initial="exact", lower=p.lower, upper=p.upper))
+    return out
+
+
+def plant_fmu() -> FmuSpec:
+    """``QuadrotorPlant``: the vehicle alone (DESIGN.md), ME and CS."""
+    return FmuSpec(
+        identifier="QuadrotorPlant",
+        description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; "
+                    "fixed-step RK4 Co-Simulation and Model Exchange",
+        model_c="plant_model.c",
+        casadi_modules=("mrp", "plant"),
+        model_exchange=True,
+        variables=tuple(_state_vars() + _derivative_vars() + _input_vars()
+                        + _param_vars("QuadrotorPlant")),
+    )
+
+
+def all_fmus() -> list[FmuSpec]:
+    return [plant_fmu()]

@@ -1,0 +1,56 @@
+/* QuadrotorPlant: configuration rendered by codegen from model/. */
+#ifndef MRPQUAD_CONFIG_H
+#define MRPQUAD_CONFIG_H
+#define MODEL_IDENTIFIER "QuadrotorPlant"
+#define MODEL_GUID "{a86a6422-f405-5da3-89ff-7c8a8b1f4885}"
+#define MODEL_HAS_ME 1
+#define MODEL_NX 12
+#define MODEL_NU 10
+#define MODEL_NP 26
+#define MODEL_NY 0
+#define MODEL_NZ 0
+#define N_REAL_VARS 42
+#define N_INT_VARS 2
+/* index of each parameter in p[] */
+#define P_M 0
+#define P_D 1
+#define P_C 2
+#define P_R 3
+#define P_J_1 4
+#define P_J_2 5
+#define P_J_3 6
+#define P_G 7
+#define P_USE_MOTOR_LIMITS 8
+#define P_N_SUBSTEPS 9
+#define P_L 10
+#define P_L_R 11
+#define P_K_P 12
+#define P_K_D 13
+#define P_LAMBDA_1 14
+#define P_LAMBDA_2 15
+#define P_ZETA 16
+#define P_OMEGA_N 17
+#define P_K_R 18
+#define P_Q_R 19
+#define P_K_I 20
+#define P_USE_EXACT_FEEDFORWARD 21
+#define P_ALPHA 22
+#define P_CONE_ANGLE 23
+#define P_USE_RECOVERY 24
+#define P_ATTITUDE_SOURCE 25
+/* index of each state in x[] */
+#define X_P_X 0
+#define X_P_Y 1
+#define X_P_Z 2
+#define X_V_X 3
+#define X_V_Y 4
+#define X_V_Z 5
+#define X_SIGMA_1 6
+#define X_SIGMA_2 7
+#define X_SIGMA_3 8
+#define X_OMEGA_1 9
+#define X_OMEGA_2 10
+#define X_OMEGA_3 11
+#define STATE_NAME_LIST {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3"}
+#define DERIVATIVE_NAME_LIST {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)"}
+#endif

@@ -1,0 +1,266 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="QuadrotorPlant"
+  guid="{a86a6422-f405-5da3-89ff-7c8a8b1f4885}"
+  description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
+  generationTool="mrpquad codegen (CasADi 3.8.2)"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="QuadrotorPlant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="true" completedIntegratorStepNotNeeded="false">
+    <SourceFiles>
+      <File name="fmu.c"/>
+      <File name="plant_model.c"/>
+      <File name="mrpquad_mrp.c"/>
+      <File name="mrpquad_plant.c"/>
+    </SourceFiles>
+  </ModelExchange>
+  <CoSimulation modelIdentifier="QuadrotorPlant" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" canHandleVariableCommunicationStepSize="true" providesDirectionalDerivative="false">
+    <SourceFiles>
+      <File name="fmu.c"/>
+      <File name="plant_model.c"/>
+      <File name="mrpquad_mrp.c"/>
+      <File name="mrpquad_plant.c"/>
+    </SourceFiles>
+  </CoSimulation>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Rejected calls and values, non-finite results (always logged)"/>
+    <Category name="logEvents" description="MRP shadow-set switches"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="p_x" valueReference="0" causality="output" variability="continuous" initial="exact" description="position in the inertial frame, x component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="p_y" valueReference="1" causality="output" variability="continuous" initial="exact" description="position in the inertial frame, y component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="p_z" valueReference="2" causality="output" variability="continuous" initial="exact" description="position in the inertial frame, z component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="v_x" valueReference="3" causality="output" variability="continuous" initial="exact" description="velocity in the inertial frame, x component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="v_y" valueReference="4" causality="output" variability="continuous" initial="exact" description="velocity in the inertial frame, y component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="v_z" valueReference="5" causality="output" variability="continuous" initial="exact" description="velocity in the inertial frame, z component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="sigma_1" valueReference="6" causality="output" variability="continuous" initial="exact" description="MRP of the body frame relative to the inertial frame, 1 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="sigma_2" valueReference="7" causality="output" variability="continuous" initial="exact" description="MRP of the body frame relative to the inertial frame, 2 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="sigma_3" valueReference="8" causality="output" variability="continuous" initial="exact" description="MRP of the body frame relative to the inertial frame, 3 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="omega_1" valueReference="9" causality="output" variability="continuous" initial="exact" description="body angular velocity in the body frame, 1 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="omega_2" valueReference="10" causality="output" variability="continuous" initial="exact" description="body angular velocity in the body frame, 2 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="omega_3" valueReference="11" causality="output" variability="continuous" initial="exact" description="body angular velocity in the body frame, 3 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="der(p_x)" valueReference="12" causality="local" variability="continuous" description="time derivative of p_x">
+      <Real unit="m/s" derivative="1"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="der(p_y)" valueReference="13" causality="local" variability="continuous" description="time derivative of p_y">
+      <Real unit="m/s" derivative="2"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="der(p_z)" valueReference="14" causality="local" variability="continuous" description="time derivative of p_z">
+      <Real unit="m/s" derivative="3"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="der(v_x)" valueReference="15" causality="local" variability="continuous" description="time derivative of v_x">
+      <Real unit="m/s2" derivative="4"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="der(v_y)" valueReference="16" causality="local" variability="continuous" description="time derivative of v_y">
+      <Real unit="m/s2" derivative="5"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="der(v_z)" valueReference="17" causality="local" variability="continuous" description="time derivative of v_z">
+      <Real unit="m/s2" derivative="6"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="der(sigma_1)" valueReference="18" causality="local" variability="continuous" description="time derivative of sigma_1">
+      <Real unit="1/s" derivative="7"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="der(sigma_2)" valueReference="19" causality="local" variability="continuous" description="time derivative of sigma_2">
+      <Real unit="1/s" derivative="8"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="der(sigma_3)" valueReference="20" causality="local" variability="continuous" description="time derivative of sigma_3">
+      <Real unit="1/s" derivative="9"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="der(omega_1)" valueReference="21" causality="local" variability="continuous" description="time derivative of omega_1">
+      <Real unit="rad/s2" derivative="10"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="der(omega_2)" valueReference="22" causality="local" variability="continuous" description="time derivative of omega_2">
+      <Real unit="rad/s2" derivative="11"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="der(omega_3)" valueReference="23" causality="local" variability="continuous" description="time derivative of omega_3">
+      <Real unit="rad/s2" derivative="12"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="F_1" valueReference="24" causality="input" variability="continuous" description="motor thrust along body z, 1 component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="F_2" valueReference="25" causality="input" variability="continuous" description="motor thrust along body z, 2 component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="F_3" valueReference="26" causality="input" variability="continuous" description="motor thrust along body z, 3 component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="F_4" valueReference="27" causality="input" variability="continuous" description="motor thrust along body z, 4 component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="d_x" valueReference="28" causality="input" variability="continuous" description="force disturbance in the inertial frame, x component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="d_y" valueReference="29" causality="input" variability="continuous" description="force disturbance in the inertial frame, y component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="d_z" valueReference="30" causality="input" variability="continuous" description="force disturbance in the inertial frame, z component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="tau_d_1" valueReference="31" causality="input" variability="continuous" description="torque disturbance in the body frame, 1 component">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="tau_d_2" valueReference="32" causality="input" variability="continuous" description="torque disturbance in the body frame, 2 component">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="tau_d_3" valueReference="33" causality="input" variability="continuous" description="torque disturbance in the body frame, 3 component">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="m" valueReference="34" causality="parameter" variability="fixed" initial="exact" description="vehicle mass (0 &lt; m; Fig 4)">
+      <Real unit="kg" min="0.0" start="0.429"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="d" valueReference="35" causality="parameter" variability="fixed" initial="exact" description="arm offset: motor i sits at (+-d, +-d, 0) in the body frame (Eq 10, Eq 66) (0 &lt; d; Fig 4)">
+      <Real unit="m" min="0.0" start="0.1785"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="c" valueReference="36" causality="parameter" variability="fixed" initial="exact" description="yaw moment per unit thrust (moment-force coefficient, Eq 10) (0 &lt;= c; Fig 4)">
+      <Real unit="m" min="0.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="r" valueReference="37" causality="parameter" variability="fixed" initial="exact" description="thrust-to-weight ratio; each motor gives at most r m g / 4 (0 &lt; r; Fig 4)">
+      <Real unit="1" min="0.0" start="3.82"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="J_1" valueReference="38" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body x (0 &lt; J_1; Fig 4)">
+      <Real unit="kg.m2" min="0.0" start="0.004238"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="J_2" valueReference="39" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body y (0 &lt; J_2; Fig 4)">
+      <Real unit="kg.m2" min="0.0" start="0.004986"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="J_3" valueReference="40" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body z (0 &lt; J_3; Fig 4)">
+      <Real unit="kg.m2" min="0.0" start="0.008804"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="g" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="gravitational acceleration along -z of the inertial frame (0 &lt;= g; not given in the paper; standard value)">
+      <Real unit="m/s2" min="0.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="use_motor_limits" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="1: each motor thrust F_i is held in [0, r m g / 4]; 0: thrusts are unlimited (0 &lt;= use_motor_limits &lt;= 1; motor bound from r of Fig 4)">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="n_substeps" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="RK4 substeps per communication step of the co-simulation solver (1 &lt;= n_substeps &lt;= 10000; project choice)">
+      <Integer min="1" max="10000" start="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="13" dependencies="4"/>
+      <Unknown index="14" dependencies="5"/>
+      <Unknown index="15" dependencies="6"/>
+      <Unknown index="16" dependencies="7 8 9 25 26 27 28 29"/>
+      <Unknown index="17" dependencies="7 8 9 25 26 27 28 30"/>
+      <Unknown index="18" dependencies="7 8 9 25 26 27 28 31"/>
+      <Unknown index="19" dependencies="7 8 9 10 11 12"/>
+      <Unknown index="20" dependencies="7 8 9 10 11 12"/>
+      <Unknown index="21" dependencies="7 8 9 10 11 12"/>
+      <Unknown index="22" dependencies="11 12 25 26 27 28 32"/>
+      <Unknown index="23" dependencies="10 12 25 26 27 28 33"/>
+      <Unknown index="24" dependencies="10 11 25 26 27 28 34"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

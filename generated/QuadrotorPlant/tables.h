@@ -1,0 +1,88 @@
+/* QuadrotorPlant: variable tables rendered by codegen from model/. */
+/* Included by fmu.c only. */
+#ifndef MRPQUAD_TABLES_H
+#define MRPQUAD_TABLES_H
+
+static const VarInfo REAL_VARS[MRPQUAD_MAX1(N_REAL_VARS)] = {
+    {"p_x", KIND_STATE, 0}, /* vr 0 */
+    {"p_y", KIND_STATE, 1}, /* vr 1 */
+    {"p_z", KIND_STATE, 2}, /* vr 2 */
+    {"v_x", KIND_STATE, 3}, /* vr 3 */
+    {"v_y", KIND_STATE, 4}, /* vr 4 */
+    {"v_z", KIND_STATE, 5}, /* vr 5 */
+    {"sigma_1", KIND_STATE, 6}, /* vr 6 */
+    {"sigma_2", KIND_STATE, 7}, /* vr 7 */
+    {"sigma_3", KIND_STATE, 8}, /* vr 8 */
+    {"omega_1", KIND_STATE, 9}, /* vr 9 */
+    {"omega_2", KIND_STATE, 10}, /* vr 10 */
+    {"omega_3", KIND_STATE, 11}, /* vr 11 */
+    {"der(p_x)", KIND_DERIV, 0}, /* vr 12 */
+    {"der(p_y)", KIND_DERIV, 1}, /* vr 13 */
+    {"der(p_z)", KIND_DERIV, 2}, /* vr 14 */
+    {"der(v_x)", KIND_DERIV, 3}, /* vr 15 */
+    {"der(v_y)", KIND_DERIV, 4}, /* vr 16 */
+    {"der(v_z)", KIND_DERIV, 5}, /* vr 17 */
+    {"der(sigma_1)", KIND_DERIV, 6}, /* vr 18 */
+    {"der(sigma_2)", KIND_DERIV, 7}, /* vr 19 */
+    {"der(sigma_3)", KIND_DERIV, 8}, /* vr 20 */
+    {"der(omega_1)", KIND_DERIV, 9}, /* vr 21 */
+    {"der(omega_2)", KIND_DERIV, 10}, /* vr 22 */
+    {"der(omega_3)", KIND_DERIV, 11}, /* vr 23 */
+    {"F_1", KIND_INPUT, 0}, /* vr 24 */
+    {"F_2", KIND_INPUT, 1}, /* vr 25 */
+    {"F_3", KIND_INPUT, 2}, /* vr 26 */
+    {"F_4", KIND_INPUT, 3}, /* vr 27 */
+    {"d_x", KIND_INPUT, 4}, /* vr 28 */
+    {"d_y", KIND_INPUT, 5}, /* vr 29 */
+    {"d_z", KIND_INPUT, 6}, /* vr 30 */
+    {"tau_d_1", KIND_INPUT, 7}, /* vr 31 */
+    {"tau_d_2", KIND_INPUT, 8}, /* vr 32 */
+    {"tau_d_3", KIND_INPUT, 9}, /* vr 33 */
+    {"m", KIND_PARAM, 0}, /* vr 34 */
+    {"d", KIND_PARAM, 1}, /* vr 35 */
+    {"c", KIND_PARAM, 2}, /* vr 36 */
+    {"r", KIND_PARAM, 3}, /* vr 37 */
+    {"J_1", KIND_PARAM, 4}, /* vr 38 */
+    {"J_2", KIND_PARAM, 5}, /* vr 39 */
+    {"J_3", KIND_PARAM, 6}, /* vr 40 */
+    {"g", KIND_PARAM, 7}, /* vr 41 */
+};
+static const VarInfo INT_VARS[MRPQUAD_MAX1(N_INT_VARS)] = {
+    {"use_motor_limits", KIND_PARAM, 8}, /* vr 0 */
+    {"n_substeps", KIND_PARAM, 9}, /* vr 1 */
+};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.5, 30.0, 1.0, 0.0};
+static const Bound P_BOUNDS[MODEL_NP] = {
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= c */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_2 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_3 */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= g */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_motor_limits <= 1 */
+    {1, 0, 1, 0, 1.0, 10000.0}, /* 1 <= n_substeps <= 10000 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L_r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_p */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_d */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lambda_1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lambda_2 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < zeta */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < omega_n */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < Q_r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_I */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_exact_feedforward <= 1 */
+    {1, 1, 1, 1, 0.0, 1.0}, /* 0 < alpha < 1 */
+    {1, 1, 1, 1, 0.0, 180.0}, /* 0 < cone_angle < 180 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_recovery <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= attitude_source <= 1 */
+};
+static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const double U_START[MODEL_NU] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const char *const STATE_NAMES[MODEL_NX] = STATE_NAME_LIST;
+
+#endif

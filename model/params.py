@@ -1,0 +1,238 @@
+"""The one parameter table of mrpquad.
+
+Every number that a user may change is written here once, with its unit, its
+bounds and where it comes from.  Everything else is derived from this table:
+the CasADi functions read their parameters by name from :func:`symbols`, codegen
+renders ``modelDescription.xml`` and the C start values from it, and the Python
+side takes its defaults and the CLI its help text from it.
+
+The parameter vector ``p`` that every generated function takes is this table
+in order (:data:`NAMES`), integer parameters included as doubles.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Iterable, Mapping
+
+import casadi as ca
+
+
+@dataclass(frozen=True)
+class Param:
+    """One row of the parameter table.
+
+    ``lower``/``upper`` are the admissible range; ``lower_open``/``upper_open``
+    make that end exclusive (``m > 0`` rather than ``m >= 0``).  ``group`` says
+    what the parameter is for; ``fmus`` lists the FMUs that expose it.
+    """
+
+    name: str
+    default: float
+    unit: str
+    description: str
+    group: str
+    source: str
+    type: str = "Real"  # "Real" or "Integer" in the FMU
+    lower: float | None = None
+    upper: float | None = None
+    lower_open: bool = False
+    upper_open: bool = False
+    fmus: tuple[str, ...] = ("QuadrotorPlant", "Quadrotor")
+
+    def check(self, value: float) -> None:
+        """Raise ``ValueError`` naming the parameter and the bound it breaks."""
+        if not math.isfinite(value):
+            raise ValueError(f"{self.name} = {value} is not finite")
+        if self.type == "Integer" and value != int(value):
+            raise ValueError(f"{self.name} = {value} must be an integer")
+        if self.lower is not None:
+            if self.lower_open and not value > self.lower:
+                raise ValueError(f"{self.name} = {value} violates {self.name} > {self.lower:g}")
+            if not self.lower_open and not value >= self.lower:
+                raise ValueError(f"{self.name} = {value} violates {self.name} >= {self.lower:g}")
+        if self.upper is not None:
+            if self.upper_open and not value < self.upper:
+                raise ValueError(f"{self.name} = {value} violates {self.name} < {self.upper:g}")
+            if not self.upper_open and not value <= self.upper:
+                raise ValueError(f"{self.name} = {value} violates {self.name} <= {self.upper:g}")
+
+    @property
+    def bounds_text(self) -> str:
+        """The admissible range as a readable inequality, e.g. ``0 < m``."""
+        parts = []
+        if self.lower is not None:
+            parts.append(f"{self.lower:g} {'<' if self.lower_open else '<='} ")
+        parts.append(self.name)
+        if self.upper is not None:
+            parts.append(f" {'<' if self.upper_open else '<='} {self.upper:g}")
+        return "".join(parts)
+
+
+_POS = dict(lower=0.0, lower_open=True)
+_SWITCH = dict(type="Integer", lower=0, upper=1)
+
+#: The table.  Order defines the layout of the parameter vector ``p``.
+PARAMS: tuple[Param, ...] = (
+    # --- vehicle (Fig 4 of the paper) -------------------------------------
+    Param("m", 0.429, "kg", "vehicle mass", "plant", "Fig 4", **_POS),
+    Param("d", 0.1785, "m",
+          "arm offset: motor i sits at (+-d, +-d, 0) in the body frame (Eq 10, Eq 66)",
+          "plant", "Fig 4", **_POS),
+    Param("c", 0.03, "m", "yaw moment per unit thrust (moment-force coefficient, Eq 10)",
+          "plant", "Fig 4", lower=0.0),
+    Param("r", 3.82, "1", "thrust-to-weight ratio; each motor gives at most r m g / 4",
+          "plant", "Fig 4", **_POS),
+    Param("J_1", 4.238e-3, "kg.m2", "principal moment of inertia about body x", "plant",
+          "Fig 4", **_POS),
+    Param("J_2", 4.986e-3, "kg.m2", "principal moment of inertia about body y", "plant",
+          "Fig 4", **_POS),
+    Param("J_3", 8.804e-3, "kg.m2", "principal moment of inertia about body z", "plant",
+          "Fig 4", **_POS),
+    Param("g", 9.81, "m/s2", "gravitational acceleration along -z of the inertial frame",
+          "plant", "not given in the paper; standard value", lower=0.0),
+    Param("use_motor_limits", 1, "1",
+          "1: each motor thrust F_i is held in [0, r m g / 4]; 0: thrusts are unlimited",
+          "plant", "motor bound from r of Fig 4", **_SWITCH),
+    # --- fixed-step solver of the FMUs -----------------------------------
+    Param("n_substeps", 1, "1",
+          "RK4 substeps per communication step of the co-simulation solver",
+          "solver", "project choice", type="Integer", lower=1, upper=10000),
+    # --- disturbance observers (Section IV), Quadrotor FMU only ---------------
+    # The paper gives no observer gains.  Both are 10 1/s: the estimation error
+    # decays as exp(-10 t) (Eq 31), i.e. 100 times faster than the disturbances
+    # of Section VII (0.1 rad/s, tracked with ~1 % amplitude error), faster than
+    # the outer loop (its linearised poles are -1.8 and -5.7 rad/s with the paper's
+    # gains), and slow enough that L h << 2.78 (RK4 stability of the controller
+    # states) for any communication step up to 0.1 s and that measurement noise is
+    # amplified only by m L (N per m/s) and L_r J (N m per rad/s).
+    Param("L", 10.0, "1/s",
+          "force disturbance observer gain; the estimate d_hat converges as exp(-L t) "
+          "(Eq 24-28)",
+          "observer", "not given in the paper; project choice (model/params.py)",
+          fmus=("Quadrotor",), **_POS),
+    Param("L_r", 10.0, "1/s",
+          "torque disturbance observer gain; tau_d_hat converges as exp(-L_r t) (Eq 32)",
+          "observer", "not given in the paper; project choice (model/params.py)",
+          fmus=("Quadrotor",), **_POS),
+    # --- outer loop (Eq 38), gains of Section VII ------------------------------
+    Param("K_p", 4.0, "1/m", "outer-loop position gain inside tanh (Eq 38)",
+          "controller", "Section VII", fmus=("Quadrotor",), **_POS),
+    Param("K_d", 3.0, "s/m", "outer-loop velocity gain inside tanh (Eq 38)",
+          "controller", "Section VII", fmus=("Quadrotor",), **_POS),
+    Param("lambda_1", 2.5, "m/s2",
+          "bound of the position term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 < g",
+          "controller", "Section VII", fmus=("Quadrotor",), **_POS),
+    Param("lambda_2", 2.5, "m/s2",
+          "bound of the velocity term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 < g",
+          "controller", "Section VII", fmus=("Quadrotor",), **_POS),
+    # --- command filter (Eq 51) --------------------------------------------------
+    # Not given in the paper.  zeta = 1 (critically damped): the step response of
+    # sigma_c never overshoots, so sigma_c stays on the segment between its start
+    # and sigma_d (inside the unit ball, no shadow switch of sigma_c in normal
+    # flight).  omega_n = 10 rad/s: above the outer loop's poles (1.8, 5.7 rad/s) so
+    # sigma_c lags sigma_d little (tau = 2 zeta / omega_n = 0.2 s), while the
+    # feed-forward J omega_c_dot of a 0.4 MRP step (~ 4 omega_n^2 0.4 J = 0.8 N m)
+    # stays below the torque the motors can give (2 d r m g / 4 = 1.4 N m).
+    Param("zeta", 1.0, "1", "damping ratio of the command filter (Eq 51)",
+          "controller", "not given in the paper; project choice (model/params.py)",
+          fmus=("Quadrotor",), **_POS),
+    Param("omega_n", 10.0, "rad/s", "natural frequency of the command filter (Eq 51)",
+          "controller", "not given in the paper; project choice (model/params.py)",
+          fmus=("Quadrotor",), **_POS),
+    # --- inner loop (Eq 53-63), gains of Section VII -----------------------------
+    Param("K_r", 5.0, "N.m", "attitude gain K_r (times identity) of the inner loop (Eq 56, 63)",
+          "controller", "Section VII", fmus=("Quadrotor",), **_POS),
+    Param("Q_r", 2.0, "N.m.s",
+          "rate gain, the paper's Q-acute (times identity) of the inner loop (Eq 61, 63)",
+          "controller", "Section VII", fmus=("Quadrotor",), **_POS),
+    Param("K_I", 0.003, "1/(kg.m2)",
+          "integral gain K_I (times identity) of the inner loop (Eq 56-63)",
+          "controller", "Section VII", fmus=("Quadrotor",), **_POS),
+    Param("use_exact_feedforward", 1, "1",
+          "1: feed-forward J (R_e omega_c_dot - S(omega) R_e omega_c) (exact, NOTES.md); "
+          "0: the paper's printed J (omega_c_dot - S(omega) omega_c) (Eq 63)",
+          "controller", "NOTES.md erratum of Eq 62/63", fmus=("Quadrotor",), **_SWITCH),
+    # --- up-down recovery (Section VI, Eq 65-67) ----------------------------------
+    # alpha is not given in the paper.  With alpha = 0.5 each of the two working
+    # motors gives between half (phi near 0) and all (phi = 180 deg) of its maximum
+    # r m g / 4: at phi = 180 deg the full torque is used to start the turn, and as
+    # the tilt shrinks the push (and the rate it leaves for the nominal law to brake
+    # at the cone) is reduced, without dropping below half thrust.
+    Param("alpha", 0.5, "1",
+          "recovery thrust fraction: F_i = alpha T_m/4 + (1 - alpha) T_m/4 phi/180 (Eq 67)",
+          "controller", "not given in the paper; project choice (model/params.py)",
+          fmus=("Quadrotor",), lower=0.0, upper=1.0, lower_open=True, upper_open=True),
+    Param("cone_angle", 30.0, "deg",
+          "tilt below which the recovery of Section VI ends for good (Eq 65-67)",
+          "controller", "Section VI", fmus=("Quadrotor",),
+          lower=0.0, upper=180.0, lower_open=True, upper_open=True),
+    Param("use_recovery", 1, "1",
+          "1: Section VI's up-down recovery from the start of the flight until the tilt "
+          "first drops to cone_angle; 0: off",
+          "controller", "Section VI", fmus=("Quadrotor",), **_SWITCH),
+    Param("attitude_source", 0, "1",
+          "0: the controller uses the true attitude and rate; 1: the estimate inputs "
+          "sigma_hat, omega_hat (position and velocity are always the true ones)",
+          "controller", "project choice", fmus=("Quadrotor",), **_SWITCH),
+)
+
+#: Parameter names in vector order.
+NAMES: tuple[str, ...] = tuple(p.name for p in PARAMS)
+BY_NAME: Mapping[str, Param] = {p.name: p for p in PARAMS}
+#: Index of each parameter in the vector ``p``.
+INDEX: Mapping[str, int] = {p.name: i for i, p in enumerate(PARAMS)}
+NP: int = len(PARAMS)
+
+
+def defaults() -> dict[str, float]:
+    """Default value of every parameter, by name."""
+    return {p.name: p.default for p in PARAMS}
+
+
+def vector(overrides: Mapping[str, float] | None = None) -> list[float]:
+    """The numeric parameter vector, defaults updated by ``overrides``.
+
+    Unknown names and out-of-range values raise ``ValueError``.
+    """
+    values = defaults()
+    for name, value in (overrides or {}).items():
+        if name not in BY_NAME:
+            raise ValueError(f"unknown parameter {name!r}; known: {', '.join(NAMES)}")
+        BY_NAME[name].check(float(value))
+        values[name] = float(value)
+    return [float(values[n]) for n in NAMES]
+
+
+class Symbols:
+    """Symbolic parameter vector ``p`` with attribute access by name."""
+
+    def __init__(self) -> None:
+        self.p = ca.SX.sym("p", NP)
+
+    def __getattr__(self, name: str) -> ca.SX:
+        try:
+            return self.p[INDEX[name]]
+        except KeyError:
+            raise AttributeError(f"no parameter named {name!r}") from None
+
+    def __getitem__(self, name: str) -> ca.SX:
+        return self.p[INDEX[name]]
+
+
+def symbols() -> Symbols:
+    """A fresh symbolic parameter vector; ``P.m``, ``P['J_1']`` pick entries."""
+    return Symbols()
+
+
+def for_fmu(fmu: str) -> list[Param]:
+    """The parameters that one FMU exposes, in table order."""
+    return [p for p in PARAMS if fmu in p.fmus]
+
+
+def groups() -> Iterable[str]:
+    seen: list[str] = []
+    for p in PARAMS:
+        if p.group not in seen:
+            seen.append(p.group)
+    return seen

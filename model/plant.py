@@ -1,0 +1,155 @@
+"""The vehicle: rigid-body quadrotor with MRP attitude (Eq 7-10).
+
+State ``x = [p, v, sigma, omega]`` (inertial position and velocity, MRP of B
+relative to I, body rate in B), input ``u = [F_1..F_4, d, tau_d]`` (motor
+thrusts, force disturbance in I, torque disturbance in B).  The names below
+are the FMU variable names (``shared/DESIGN.md``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+
+from . import mrp
+from .params import Symbols
+
+
+@dataclass(frozen=True)
+class Signal:
+    """A named, unit-carrying entry of a model vector."""
+
+    name: str
+    unit: str
+    description: str
+
+
+def _vec(prefix: str, suffixes, unit: str, what: str) -> tuple[Signal, ...]:
+    return tuple(Signal(f"{prefix}{s}", unit, f"{what}, {s} component") for s in suffixes)
+
+
+STATES: tuple[Signal, ...] = (
+    _vec("p_", "xyz", "m", "position in the inertial frame")
+    + _vec("v_", "xyz", "m/s", "velocity in the inertial frame")
+    + _vec("sigma_", "123", "1", "MRP of the body frame relative to the inertial frame")
+    + _vec("omega_", "123", "rad/s", "body angular velocity in the body frame")
+)
+MOTORS: tuple[Signal, ...] = _vec("F_", "1234", "N", "motor thrust along body z")
+DISTURBANCES: tuple[Signal, ...] = (
+    _vec("d_", "xyz", "N", "force disturbance in the inertial frame")
+    + _vec("tau_d_", "123", "N.m", "torque disturbance in the body frame")
+)
+INPUTS: tuple[Signal, ...] = MOTORS + DISTURBANCES
+
+NX = len(STATES)
+NU = len(INPUTS)
+
+#: Motor positions in the body frame, one column per motor (Eq 66); each
+#: entry is a multiple of the arm offset ``d``.
+MOTOR_POSITIONS_UNIT = ((-1, 1, 1, -1), (1, 1, -1, -1), (0, 0, 0, 0))
+
+
+def split_state(x):
+    """``x -> (p, v, sigma, omega)``."""
+    return x[0:3], x[3:6], x[6:9], x[9:12]
+
+
+def split_input(u):
+    """``u -> (F, d, tau_d)``."""
+    return u[0:4], u[4:7], u[7:10]
+
+
+def inertia(P: Symbols):
+    """Principal inertia matrix J (Fig 4)."""
+    return ca.diag(ca.vertcat(P.J_1, P.J_2, P.J_3))
+
+
+def motor_positions(P: Symbols):
+    """Motor coordinates in the body frame, ``MC_B`` of Eq 66 (3 x 4)."""
+    return P.d * ca.SX(ca.DM(MOTOR_POSITIONS_UNIT))
+
+
+def mixer(P: Symbols):
+    """Mixer matrix M of Eq 10: ``[f_B, tau_1, tau_2, tau_3] = M F``.
+
+    Rows 2-3 follow from the motor positions (``tau = r_i x F_i e3``), row 4
+    from the alternating spin directions with moment coefficient c.
+    """
+    pos = motor_positions(P)
+    ones = ca.SX.ones(1, 4)
+    roll = pos[1, :]    # tau_1 = sum y_i F_i
+    pitch = -pos[0, :]  # tau_2 = -sum x_i F_i
+    yaw = P.c * ca.SX(ca.DM([[1, -1, 1, -1]]))
+    return ca.vertcat(ones, roll, pitch, yaw)
+
+
+def max_motor_thrust(P: Symbols):
+    """Largest thrust of one motor, ``r m g / 4`` (Section VI: ``T_m = r m g``)."""
+    return P.r * P.m * P.g / 4
+
+
+def limit_motors(F, P: Symbols):
+    """Apply the motor limits when ``use_motor_limits`` is 1.
+
+    Each thrust is held in ``[0, r m g / 4]`` independently: a motor can
+    neither pull nor give more than its maximum.  With ``use_motor_limits = 0``
+    the thrusts pass unchanged.
+    """
+    clipped = ca.fmin(ca.fmax(F, 0), max_motor_thrust(P))
+    return ca.if_else(P.use_motor_limits > 0.5, clipped, F)
+
+
+def wrench(F, P: Symbols):
+    """``(f_B, tau)`` produced by motor thrusts F (Eq 10)."""
+    w = mixer(P) @ F
+    return w[0], w[1:4]
+
+
+def ode(x, u, P: Symbols):
+    """Right-hand side ``x_dot = f(x, u)`` of Eq 7-9.
+
+    ``p_dot = v``, ``v_dot = -g e3 + f_B/m R^T e3 + d/m`` (Eq 7, 8),
+    ``sigma_dot = G(sigma) omega`` (Eq 3), and
+    ``omega_dot = J^-1 (-S(omega) J omega + tau + tau_d)`` (Eq 9), with the
+    thrusts limited by :func:`limit_motors` and mixed by Eq 10.
+    """
+    _, v, sigma, omega = split_state(x)
+    F, d, tau_d = split_input(u)
+    f_B, tau = wrench(limit_motors(F, P), P)
+    e3 = ca.SX([0, 0, 1])
+    J = inertia(P)
+    p_dot = v
+    v_dot = -P.g * e3 + f_B / P.m * (mrp.R(sigma).T @ e3) + d / P.m
+    sigma_dot = mrp.G(sigma) @ omega
+    omega_dot = ca.solve(J, -mrp.skew(omega) @ (J @ omega) + tau + tau_d)
+    return ca.vertcat(p_dot, v_dot, sigma_dot, omega_dot)
+
+
+def rk4(f, x, h):
+    """One classical Runge-Kutta step of ``x_dot = f(x)`` over ``h``."""
+    k1 = f(x)
+    k2 = f(x + h / 2 * k1)
+    k3 = f(x + h / 2 * k2)
+    k4 = f(x + h * k3)
+    return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+def step(x, u, P: Symbols, h):
+    """One RK4 substep of the plant with inputs held, then the MRP switch.
+
+    This is the substep of the FMUs' fixed-step co-simulation solver.
+    """
+    xn = rk4(lambda xx: ode(xx, u, P), x, h)
+    return ca.vertcat(xn[0:6], mrp.switch(xn[6:9]), xn[9:12])
+
+
+def angular_momentum_inertial(x, P: Symbols):
+    """Angular momentum in the inertial frame, ``R^T J omega`` (an invariant)."""
+    _, _, sigma, omega = split_state(x)
+    return mrp.R(sigma).T @ (inertia(P) @ omega)
+
+
+def rotational_energy(x, P: Symbols):
+    """Rotational kinetic energy ``omega' J omega / 2`` (an invariant)."""
+    omega = x[9:12]
+    return 0.5 * ca.dot(omega, inertia(P) @ omega)

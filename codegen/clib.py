@@ -1,0 +1,93 @@
+"""Call the compiled generated C (``build/libmrpquad.so``) directly via ctypes.
+
+No CasADi at call time: names, shapes and work sizes come from
+``generated/c/manifest.json``.  Arguments are copied into preallocated
+buffers, so a call allocates nothing but its result arrays::
+
+    lib = CLibrary()
+    ode = lib.function("plant_ode")
+    xdot = ode(x, u, p)               # numpy array, shape (12,)
+    F = lib.function("ekf_jacobian")(x, tau, tau_d, p)   # shape (6, 6)
+"""
+from __future__ import annotations
+
+import ctypes
+import json
+from pathlib import Path
+
+import numpy as np
+
+from . import BUILD, GENERATED
+
+_dptr = ctypes.POINTER(ctypes.c_double)
+
+
+class CFunction:
+    """One generated function; ``f(*inputs)`` returns its outputs."""
+
+    def __init__(self, lib: ctypes.CDLL, name: str, meta: dict) -> None:
+        self.name = name
+        self.meta = meta
+        self._fn = getattr(lib, meta["symbol"])
+        self._fn.restype = ctypes.c_int
+        self._fn.argtypes = [ctypes.POINTER(_dptr), ctypes.POINTER(_dptr),
+                             ctypes.POINTER(ctypes.c_int), _dptr, ctypes.c_int]
+        self.in_shapes = [tuple(i["shape"]) for i in meta["inputs"]]
+        self.out_shapes = [tuple(o["shape"]) for o in meta["outputs"]]
+        self.in_names = [i["name"] for i in meta["inputs"]]
+        self.out_names = [o["name"] for o in meta["outputs"]]
+        self._in = [np.zeros(int(np.prod(s))) for s in self.in_shapes]
+        self._out = [np.zeros(int(np.prod(s))) for s in self.out_shapes]
+        self._arg = (_dptr * max(meta["sz_arg"], 1))()
+        self._res = (_dptr * max(meta["sz_res"], 1))()
+        for i, buf in enumerate(self._in):
+            self._arg[i] = buf.ctypes.data_as(_dptr)
+        for i, buf in enumerate(self._out):
+            self._res[i] = buf.ctypes.data_as(_dptr)
+        self._iw = (ctypes.c_int * max(meta["sz_iw"], 1))()
+        self._w = (ctypes.c_double * max(meta["sz_w"], 1))()
+
+    def __call__(self, *args):
+        if len(args) != len(self._in):
+            raise TypeError(f"{self.name} takes {len(self._in)} inputs "
+                            f"({', '.join(self.in_names)}), got {len(args)}")
+        for buf, a, shape, name in zip(self._in, args, self.in_shapes, self.in_names):
+            a = np.asarray(a, dtype=float)
+            if a.size != buf.size:
+                raise ValueError(f"{self.name}: input {name} must have {buf.size} entries "
+                                 f"(shape {shape}), got shape {a.shape}")
+            buf[:] = a.reshape(-1, order="F")  # CasADi is column-major
+        if self._fn(self._arg, self._res, self._iw, self._w, 0) != 0:
+            raise RuntimeError(f"{self.meta['symbol']} returned an error")
+        outs = [b.reshape(s, order="F").copy() if s[1] != 1 else b.copy()
+                for b, s in zip(self._out, self.out_shapes)]
+        return outs[0] if len(outs) == 1 else tuple(outs)
+
+
+class CLibrary:
+    """``build/libmrpquad.so`` with the manifest of its functions."""
+
+    def __init__(self, path: Path | None = None, manifest: Path | None = None) -> None:
+        from . import ensure_built
+        if path is None:
+            ensure_built()
+            path = BUILD / "libmrpquad.so"
+        manifest = manifest or GENERATED / "c" / "manifest.json"
+        self.path = Path(path)
+        self.manifest = json.loads(Path(manifest).read_text())
+        self._lib = ctypes.CDLL(str(self.path))
+        self._cache: dict[str, CFunction] = {}
+
+    def function(self, name: str) -> CFunction:
+        if name not in self._cache:
+            try:
+                meta = self.manifest["functions"][name]
+            except KeyError:
+                raise KeyError(f"no generated function {name!r}; known: "
+                               f"{', '.join(self.manifest['functions'])}") from None
+            self._cache[name] = CFunction(self._lib, name, meta)
+        return self._cache[name]
+
+    @property
+    def names(self) -> list[str]:
+        return list(self.manifest["functions"])

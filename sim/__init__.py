@@ -1,0 +1,1 @@
+"""The Python side of the co-simulation and the ``mrpquad`` command line."""

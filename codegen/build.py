@@ -50,8 +50,10 @@ def _run(cmd: list[str]) -> None:
     if r.returncode != 0:
         first = (r.stderr.strip() or r.stdout.strip()).splitlines()
         detail = "\n".join(first[:20])
-        raise BuildError(f"{Path(cmd[0]).name} failed (exit {r.returncode}) on "
-                         f"{cmd[-1] if cmd[-1].endswith('.c') else 'link'}:\n{detail}")
+        what = (f"{Path(cmd[0]).name} failed (exit {r.returncode}) on "
+                f"{cmd[-1] if cmd[-1].endswith('.c') else 'link'}")
+        # a compiler that fails silently still gives one complete line
+        raise BuildError(f"{what}:\n{detail}" if detail else f"{what} (no output)")
 
 
 def _compile(sources: list[Path], include: list[Path], out: Path, hidden: bool) -> None:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from model import params, plant
+from model import closed_loop, control, params, plant
 
 #: unit of the time derivative of a quantity of the given unit
 DERIVATIVE_UNITS = {"m": "m/s", "m/s": "m/s2", "1": "1/s", "rad/s": "rad/s2"}
@@ -40,7 +40,7 @@ class FmuSpec:
     model_exchange: bool
     variables: tuple[Var, ...]
     nz: int = 0
-    ny: int = 0
+    z_start: tuple[float, ...] = ()
     default_step: float = 1e-3
     default_stop: float = 10.0
     extra_defines: dict = field(default_factory=dict)
@@ -52,6 +52,12 @@ class FmuSpec:
     @property
     def integers(self) -> list[Var]:
         return [v for v in self.variables if v.type == "Integer"]
+
+    def of_kind(self, kind: str) -> list[Var]:
+        """Variables stored in one C array (``INPUT``, ``OUTPUT``, ...), by index."""
+        out = sorted((v for v in self.variables if v.kind == kind), key=lambda v: v.index)
+        assert [v.index for v in out] == list(range(len(out))), f"{kind} indices not dense"
+        return out
 
     def value_reference(self, name: str) -> int:
         v = self.var(name)
@@ -79,10 +85,15 @@ def _derivative_vars() -> list[Var]:
             for i, s in enumerate(plant.STATES)]
 
 
-def _input_vars() -> list[Var]:
+def _input_vars(signals=plant.INPUTS) -> list[Var]:
     return [Var(s.name, "Real", "input", "continuous", "INPUT", i, s.unit, s.description,
                 start=0.0)
-            for i, s in enumerate(plant.INPUTS)]
+            for i, s in enumerate(signals)]
+
+
+def _output_vars(signals) -> list[Var]:
+    return [Var(s.name, "Real", "output", "continuous", "OUTPUT", i, s.unit, s.description)
+            for i, s in enumerate(signals)]
 
 
 def _param_vars(fmu: str) -> list[Var]:
@@ -108,5 +119,28 @@ def plant_fmu() -> FmuSpec:
     )
 
 
+def quadrotor_fmu() -> FmuSpec:
+    """``Quadrotor``: plant plus the paper's controller (DESIGN.md), CS only.
+
+    The controller is sampled once per communication step; the outputs
+    F_1..F_4, f_B, tau_*, phi and recovery are those of that sample, held over
+    the step just taken (zero before the first step)."""
+    return FmuSpec(
+        identifier="Quadrotor",
+        description="MRP quadrotor with the paper's controller (observers, bounded outer "
+                    "loop, command filter, nonlinear PID inner loop, up-down recovery, "
+                    "mixer and motor limits); controller sampled once per communication "
+                    "step, plant by fixed-step RK4",
+        model_c="quadrotor_model.c",
+        casadi_modules=("plant", "control"),
+        model_exchange=False,
+        variables=tuple(_state_vars() + _input_vars(closed_loop.INPUTS)
+                        + _output_vars(closed_loop.OUTPUTS) + _param_vars("Quadrotor")),
+        nz=closed_loop.NZ,
+        z_start=tuple(control.xc0()),
+        default_stop=40.0,
+    )
+
+
 def all_fmus() -> list[FmuSpec]:
-    return [plant_fmu()]
+    return [plant_fmu(), quadrotor_fmu()]

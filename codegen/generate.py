@@ -180,14 +180,16 @@ def render_config(spec: fmu_specs.FmuSpec, guid: str) -> str:
          f'#define MODEL_IDENTIFIER "{spec.identifier}"',
          f'#define MODEL_GUID "{guid}"',
          f"#define MODEL_HAS_ME {1 if spec.model_exchange else 0}",
-         f"#define MODEL_NX {plant.NX}", f"#define MODEL_NU {plant.NU}",
-         f"#define MODEL_NP {params.NP}", f"#define MODEL_NY {spec.ny}",
+         f"#define MODEL_NX {plant.NX}", f"#define MODEL_NU {len(spec.of_kind('INPUT'))}",
+         f"#define MODEL_NP {params.NP}", f"#define MODEL_NY {len(spec.of_kind('OUTPUT'))}",
          f"#define MODEL_NZ {spec.nz}",
          f"#define N_REAL_VARS {len(spec.reals)}", f"#define N_INT_VARS {len(spec.integers)}",
          "/* index of each parameter in p[] */"]
     L += [f"#define P_{n.upper()} {i}" for i, n in enumerate(params.NAMES)]
     L.append("/* index of each state in x[] */")
     L += [f"#define X_{s.name.upper()} {i}" for i, s in enumerate(plant.STATES)]
+    L.append("/* index of each input in u[] */")
+    L += [f"#define U_{v.name.upper()} {v.index}" for v in spec.of_kind("INPUT")]
     L.append("#define STATE_NAME_LIST {" + ", ".join(f'"{s.name}"' for s in plant.STATES)
              + "}")
     L.append("#define DERIVATIVE_NAME_LIST {" + ", ".join(f'"der({s.name})"' for s in plant.STATES)
@@ -227,8 +229,10 @@ def render_tables(spec: fmu_specs.FmuSpec) -> str:
     L.append("static const double X_START[MODEL_NX] = {"
              + ", ".join(_c_float(start.get(s.name, 0.0) or 0.0) for s in plant.STATES) + "};")
     L.append("static const double U_START[MODEL_NU] = {"
-             + ", ".join(_c_float(start.get(s.name, 0.0) or 0.0) for s in plant.INPUTS) + "};")
+             + ", ".join(_c_float(v.start or 0.0) for v in spec.of_kind("INPUT")) + "};")
     L.append("static const char *const STATE_NAMES[MODEL_NX] = STATE_NAME_LIST;")
+    L.append("static const double Z_START[MRPQUAD_MAX1(MODEL_NZ)] = {"
+             + (", ".join(_c_float(z) for z in spec.z_start) or "0.0") + "};")
     L += ["", "#endif", ""]
     return "\n".join(L)
 

@@ -12,7 +12,7 @@ from functools import lru_cache
 
 import casadi as ca
 
-from . import ekf, mrp, plant
+from . import closed_loop, ekf, mrp, plant
 from .params import symbols
 
 PREFIX = "mrpquad_"
@@ -102,8 +102,27 @@ def _ekf() -> list[ca.Function]:
     ]
 
 
+def _control() -> list[ca.Function]:
+    P = symbols()
+    xc = ca.SX.sym("xc", closed_loop.NZ)
+    x = ca.SX.sym("x", plant.NX)
+    u = ca.SX.sym("u", closed_loop.NU)
+    h = ca.SX.sym("h")
+    F, xc_next, y = closed_loop.control_sample(xc, x, u, P, h)
+    return [
+        _fn("control_sample", {"xc": xc, "x": x, "u": u, "p": P.p, "h": h},
+            {"F": F, "xc_next": xc_next, "y": y}),
+    ]
+
+
+def _estimator() -> list[ca.Function]:
+    from . import estimator
+    return [_fn(name, inputs, outputs) for name, inputs, outputs in estimator.exports()]
+
+
 #: module name -> factory; the order is the order of generation.
-MODULES = {"mrp": _mrp, "plant": _plant, "ekf": _ekf}
+MODULES = {"mrp": _mrp, "plant": _plant, "ekf": _ekf, "control": _control,
+           "estimator": _estimator}
 
 
 @lru_cache(maxsize=None)

@@ -23,12 +23,98 @@ def _cmd_params(args: argparse.Namespace) -> int:
     return 0
 
 
+class UsageError(Exception):
+    """Bad usage or bad input: exit 2 with this one line."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one readable line, exit 2
+        raise UsageError(f"{self.prog}: {message}")
+
+
+def _parse_sets(items: list[str]) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for item in items or []:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise UsageError(f"--set takes NAME=VALUE, got {item!r}")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise UsageError(f"--set {name}: {value!r} is not a number") from None
+    return out
+
+
+def _cmd_scenarios(args: argparse.Namespace) -> int:
+    from sim import scenarios
+    for s in scenarios.SCENARIOS.values():
+        print(f"{s.name:<20} {s.description}")
+        changes = ", ".join(f"{k}={v:g}" for k, v in s.params.items())
+        print(f"{'':<20} {s.duration:g} s, {s.reference} reference, {s.disturbance} "
+              f"disturbance; {changes}")
+    return 0
+
+
+def _cmd_fly(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from sim import flight, metrics, output, scenarios
+    try:
+        sc = scenarios.get(args.scenario)
+    except KeyError as exc:
+        raise UsageError(str(exc.args[0])) from None
+    sets = _parse_sets(args.set)
+    try:
+        values = flight.resolve_values(sc, sets)
+    except KeyError as exc:
+        raise UsageError(str(exc.args[0])) from None
+    except ValueError as exc:
+        raise UsageError(f"--set: {exc}") from None
+    for name, v in (("--duration", args.duration), ("--rate", args.rate)):
+        if v is not None and not v > 0:
+            raise UsageError(f"{name} = {v:g} violates {name[2:]} > 0")
+    out = Path(args.out) if args.out else Path("runs") / sc.name
+    try:
+        output.check_writable(out)
+    except OSError as exc:
+        raise UsageError(f"cannot write to --out {out}: {exc.strerror or exc}") from None
+    rate = args.rate or sc.rate
+    log = flight.fly(sc, duration=args.duration, rate=rate, seed=args.seed, overrides=sets,
+                     progress=True)
+    m = metrics.compute(log)
+    companion = None
+    if args.compare and values["use_recovery"] == 1:
+        other_sets = {**sets, "use_recovery": 0}
+        other = flight.fly(sc, duration=args.duration, rate=rate, seed=args.seed,
+                           overrides=other_sets, progress=True)
+        companion = (other, metrics.compute(other))
+    output.write_run(out, log, m, args.seed, rate, plots=not args.plots_off,
+                     companion=companion)
+    print(f"{sc.name}: height lost {m['height_lost']:.3f} m, upright at "
+          f"{m['time_upright']:.3f} s, tracking RMS {m['tracking_rms']:.4f} m "
+          f"(max {m['tracking_max']:.4f} m) after {sc.transient:g} s, EKF attitude RMS "
+          f"{m['ekf_attitude_rms_deg']:.3f} deg (measurement "
+          f"{m['measurement_attitude_rms_deg']:.3f} deg)")
+    if companion:
+        c = companion[1]
+        print(f"without recovery: height lost {c['height_lost']:.3f} m, tracking RMS "
+              f"{c['tracking_rms']:.4f} m")
+    print(f"wrote {out}/ (trajectory.csv, summary.json, report.md"
+          f"{', figures/' if not args.plots_off else ''}) in {log.wall['total']:.1f} s")
+    if log.stopped:
+        print(f"mrpquad fly: {log.stopped}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     from codegen import cli as codegen_cli
-    ap = argparse.ArgumentParser(
+    from sim import scenarios
+    ap = _Parser(
         prog="mrpquad",
         description="MRP-based quadrotor control: symbolic model, generated C, FMI 2.0 FMUs.")
-    sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True,
+                            parser_class=_Parser)
     b = sub.add_parser("build", help="regenerate generated/ and build the FMUs into build/",
                        description="Regenerate generated/ from model/ and build "
                                    "build/*.fmu and build/libmrpquad.so.")
@@ -38,13 +124,41 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--fmu", choices=["QuadrotorPlant", "Quadrotor"],
                    help="only the parameters this FMU exposes")
     p.set_defaults(func=_cmd_params)
+    s = sub.add_parser("scenarios", help="list the named scenarios")
+    s.set_defaults(func=_cmd_scenarios)
+    f = sub.add_parser(
+        "fly", help="fly a scenario through the Quadrotor FMU with the MRP-EKF in the loop",
+        description="Fly a named scenario through build/Quadrotor.fmu (built if missing) "
+                    "with sensors and the MRP-EKF in the loop; write trajectory.csv, "
+                    "summary.json, report.md and figures/ into --out.")
+    f.add_argument("--scenario", default="paper", choices=list(scenarios.SCENARIOS),
+                   metavar="NAME", help="scenario name (default: paper; see `mrpquad "
+                                        "scenarios`)")
+    f.add_argument("--out", metavar="DIR", help="output folder (default: runs/NAME)")
+    f.add_argument("--duration", type=float, metavar="S", help="flight time, s "
+                                                                "(default: the scenario's)")
+    f.add_argument("--rate", type=float, metavar="HZ",
+                   help="communication and control rate, Hz (default: 1000)")
+    f.add_argument("--seed", type=int, default=0, metavar="N",
+                   help="seed of the sensor noise (default: 0)")
+    f.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="override a parameter (repeatable; see `mrpquad params`)")
+    f.add_argument("--no-plots", dest="plots_off", action="store_true",
+                   help="do not draw figures")
+    f.add_argument("--no-compare", dest="compare", action="store_false",
+                   help="do not also fly the flight without recovery for Figs 6 and 10")
+    f.set_defaults(func=_cmd_fly)
     return ap
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = parser().parse_args(argv)
     try:
+        args = parser().parse_args(argv)
         return args.func(args)
+    except UsageError as exc:
+        msg = str(exc)
+        print(msg if msg.startswith("mrpquad") else f"mrpquad: {msg}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("mrpquad: interrupted", file=sys.stderr)
         return 130

@@ -45,7 +45,7 @@ void fmu_log(Instance *inst, fmi2Status status, const char *category, const char
     char buf[512];
     va_list ap;
     if (!inst || !inst->logger) return;
-    if (status < fmi2Error && !inst->loggingOn) return;
+    if (status < fmi2Warning && !inst->loggingOn) return;
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
@@ -99,7 +99,7 @@ static void set_defaults(Instance *inst) {
     memcpy(inst->u, U_START, sizeof U_START);
     memcpy(inst->p, P_DEFAULT, sizeof P_DEFAULT);
     memset(inst->y, 0, sizeof inst->y);
-    memset(inst->z, 0, sizeof inst->z);
+    memcpy(inst->z, Z_START, sizeof Z_START);
     model_set_defaults(inst);
 }
 

@@ -65,8 +65,8 @@ typedef struct {
     double z[MRPQUAD_MAX1(MODEL_NZ)]; /* discrete model states (controller) */
 } Instance;
 
-/* Logging: errors are always passed to the logger, the rest only with
- * logging on. */
+/* Logging: warnings and errors are always passed to the logger, the rest
+ * only with logging on. */
 void fmu_log(Instance *inst, fmi2Status status, const char *category, const char *fmt, ...)
 #ifdef __GNUC__
     __attribute__((format(printf, 4, 5)))

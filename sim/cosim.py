@@ -1,0 +1,231 @@
+"""Co-simulation master over fmpy's low-level FMI 2.0 API.
+
+:class:`CoSimulation` loads an FMU once, sets parameters and start values by
+name (an unknown name or a bad value is an error that says which), and steps
+with ``t = t0 + k h``.  The hot loop goes through :class:`Port` objects: a
+port owns preallocated value-reference and value arrays, so a step costs one
+``fmi2SetReal``, one ``fmi2DoStep`` and one ``fmi2GetReal`` call and no
+allocation.  Every FMU log message is kept (:attr:`CoSimulation.messages`);
+the instance is always terminated and freed (context manager), also on error
+or Ctrl-C.
+"""
+from __future__ import annotations
+
+import ctypes
+import difflib
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+_STATUS = ["ok", "warning", "discard", "error", "fatal", "pending"]
+
+
+class FMUError(RuntimeError):
+    """An FMU call failed; the message carries the FMU's own log lines."""
+
+
+class _Model:
+    """Model description and extracted files of one FMU, loaded once."""
+
+    _cache: dict[Path, "_Model"] = {}
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.md = read_model_description(str(path))
+        self.unzipdir = extract(str(path))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.identifier = self.md.coSimulation.modelIdentifier
+
+    @classmethod
+    def load(cls, path: Path) -> "_Model":
+        path = Path(path).resolve()
+        key_mtime = path.stat().st_mtime
+        m = cls._cache.get(path)
+        if m is None or m._mtime != key_mtime:
+            m = cls(path)
+            m._mtime = key_mtime
+            cls._cache[path] = m
+        return m
+
+
+class Port:
+    """Preallocated exchange of a fixed list of Real variables."""
+
+    def __init__(self, sim: "CoSimulation", names: Sequence[str]) -> None:
+        self.names = list(names)
+        vrs = [sim.real_vr(n) for n in self.names]
+        self._n = len(vrs)
+        self._vr = (ctypes.c_uint * max(self._n, 1))(*vrs)
+        #: the values; write into it before :meth:`CoSimulation.set`, read after get
+        self.values = np.zeros(self._n)
+        self._ptr = self.values.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+
+    def index(self, name: str) -> int:
+        return self.names.index(name)
+
+
+class CoSimulation:
+    """One instance of a Co-Simulation FMU.
+
+    >>> with CoSimulation("build/Quadrotor.fmu") as sim:
+    ...     sim.initialize(params={"use_recovery": 0}, start={"p_z": 10.0})
+    ...     out = sim.port(["p_z"])
+    ...     sim.step(0.0, 1e-3); sim.get(out)
+    """
+
+    def __init__(self, fmu: str | Path, instance_name: str = "mrpquad",
+                 logging_on: bool = False) -> None:
+        self.model = _Model.load(Path(fmu))
+        self.messages: list[tuple[str, str, str]] = []  # (status, category, text)
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(_free)
+        try:  # fmpy's proxy formats the C variadic message for Python
+            from fmpy.logging import addLoggerProxy
+            addLoggerProxy(ctypes.byref(self._callbacks))
+        except Exception:  # pragma: no cover - depends on fmpy's build
+            pass
+        self._fmu = FMU2Slave(guid=self.model.md.guid, unzipDirectory=self.model.unzipdir,
+                              modelIdentifier=self.model.identifier,
+                              instanceName=instance_name)
+        self._instantiated = False
+        self._initialized = False
+        self._fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        self._instantiated = True
+        comp = self._fmu.component
+        dll = self._fmu.dll
+        self._comp = comp
+        # raw entry points for the hot loop (status checked here, not by fmpy)
+        self._set_real = dll.fmi2SetReal
+        self._get_real = dll.fmi2GetReal
+        self._do_step = dll.fmi2DoStep
+        for f in (self._set_real, self._get_real):
+            f.argtypes = [ctypes.c_void_p, ctypes.POINTER(ctypes.c_uint), ctypes.c_size_t,
+                          ctypes.POINTER(ctypes.c_double)]
+            f.restype = ctypes.c_int
+        self._do_step.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double,
+                                  ctypes.c_int]
+        self._do_step.restype = ctypes.c_int
+
+    # ---- logging and errors ---------------------------------------------
+    def _log(self, env, instance, status, category, message) -> None:
+        self.messages.append((_STATUS[status] if 0 <= status < 6 else str(status),
+                              (category or b"").decode(), (message or b"").decode()))
+
+    def _fail(self, what: str, status: int) -> FMUError:
+        errors = [m for s, _, m in self.messages if s in ("error", "fatal")]
+        detail = errors[-1] if errors else "no message from the FMU"
+        return FMUError(f"{what} failed ({_STATUS[status] if 0 <= status < 6 else status}): "
+                        f"{detail}")
+
+    # ---- names ----------------------------------------------------------
+    def variable(self, name: str):
+        try:
+            return self.model.vars[name]
+        except KeyError:
+            close = difflib.get_close_matches(name, self.model.vars, n=3)
+            hint = f"; did you mean {', '.join(close)}?" if close else ""
+            raise KeyError(f"{self.model.identifier} has no variable {name!r}{hint}") from None
+
+    def real_vr(self, name: str) -> int:
+        v = self.variable(name)
+        if v.type != "Real":
+            raise TypeError(f"{name} is a {v.type}, not a Real")
+        return v.valueReference
+
+    @property
+    def parameter_names(self) -> list[str]:
+        return [v.name for v in self.model.md.modelVariables if v.causality == "parameter"]
+
+    # ---- setup ----------------------------------------------------------
+    def set_values(self, values: Mapping[str, float]) -> None:
+        """Set variables by name (Reals and Integers), checked by the FMU."""
+        for name, value in values.items():
+            v = self.variable(name)
+            try:
+                if v.type == "Integer":
+                    if float(value) != int(value):
+                        raise ValueError(f"{name} must be an integer, got {value}")
+                    self._fmu.setInteger([v.valueReference], [int(value)])
+                elif v.type == "Real":
+                    self._fmu.setReal([v.valueReference], [float(value)])
+                else:
+                    raise TypeError(f"{name}: unsupported type {v.type}")
+            except FMICallException:
+                errors = [m for s, _, m in self.messages if s in ("error", "fatal")]
+                raise ValueError(errors[-1] if errors else f"{name} = {value} rejected") \
+                    from None
+
+    def initialize(self, params: Mapping[str, float] | None = None,
+                   start: Mapping[str, float] | None = None, t0: float = 0.0) -> None:
+        """Set parameters and start values, then initialise at ``t0``."""
+        unknown = [n for n in (params or {}) if self.variable(n).causality != "parameter"]
+        if unknown:
+            raise KeyError(f"not parameters of {self.model.identifier}: {', '.join(unknown)}")
+        self._fmu.setupExperiment(startTime=t0)
+        self._fmu.enterInitializationMode()
+        self.set_values(params or {})
+        self.set_values(start or {})
+        try:
+            self._fmu.exitInitializationMode()
+        except FMICallException as exc:
+            raise self._fail("fmi2ExitInitializationMode", exc.status) from None
+        self._initialized = True
+        self.t0 = t0
+
+    def port(self, names: Iterable[str]) -> Port:
+        return Port(self, list(names))
+
+    # ---- hot loop -------------------------------------------------------
+    def set(self, port: Port) -> None:
+        st = self._set_real(self._comp, port._vr, port._n, port._ptr)
+        if st > 1:
+            raise self._fail("fmi2SetReal", st)
+
+    def get(self, port: Port) -> np.ndarray:
+        st = self._get_real(self._comp, port._vr, port._n, port._ptr)
+        if st > 1:
+            raise self._fail("fmi2GetReal", st)
+        return port.values
+
+    def step(self, t: float, h: float) -> None:
+        st = self._do_step(self._comp, t, h, 1)
+        if st > 1:
+            raise self._fail(f"fmi2DoStep at t = {t:.6g}", st)
+
+    # ---- teardown -------------------------------------------------------
+    def close(self) -> None:
+        if self._instantiated:
+            if self._initialized:
+                try:
+                    self._fmu.fmi2Terminate(self._comp)
+                except FMICallException:
+                    pass  # an instance in the error state cannot terminate
+            self._fmu.freeInstance()
+            self._instantiated = False
+
+    def __enter__(self) -> "CoSimulation":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+_libc = ctypes.CDLL(None)
+_libc.calloc.restype = ctypes.c_void_p
+_libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
+_libc.free.argtypes = [ctypes.c_void_p]
+
+
+def _calloc(n, size):
+    return _libc.calloc(n, size)
+
+
+def _free(ptr):
+    _libc.free(ptr)

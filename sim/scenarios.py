@@ -1,0 +1,71 @@
+"""Named scenarios: each a full set of parameter values, start state, reference,
+disturbance and duration.  ``mrpquad scenarios`` lists them.
+
+Parameter values not given here are the defaults of ``model/params.py``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+#: Section VII: p = [2, 2, 8] m, v = 0, omega = [0, 2 pi, 0] rad/s,
+#: sigma = [0, 1, 0] (upside down: half turn about y).
+PAPER_START = {"p_x": 2.0, "p_y": 2.0, "p_z": 8.0, "sigma_1": 0.0, "sigma_2": 1.0,
+               "sigma_3": 0.0, "omega_1": 0.0, "omega_2": 2 * math.pi, "omega_3": 0.0}
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    description: str
+    params: dict = field(default_factory=dict)
+    start: dict = field(default_factory=dict)
+    reference: str = "figure8"
+    reference_args: dict = field(default_factory=dict)
+    disturbance: str = "paper"
+    disturbance_args: dict = field(default_factory=dict)
+    duration: float = 40.0
+    rate: float = 1000.0
+    #: time after which tracking and observer errors are measured, s
+    transient: float = 10.0
+
+    def with_params(self, name: str, description: str, **params) -> "Scenario":
+        return replace(self, name=name, description=description,
+                       params={**self.params, **params})
+
+
+_PAPER = Scenario(
+    name="paper",
+    description="Section VII as printed: upside down and spinning at 2 pi rad/s about y, "
+                "figure-8 at 10 m, sinusoidal wind; up-down recovery on; motors unlimited "
+                "(as the paper's own simulation evidently was); MRP-EKF in the loop",
+    params={"use_motor_limits": 0, "use_recovery": 1, "attitude_source": 1},
+    start=PAPER_START,
+)
+
+SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
+    _PAPER,
+    _PAPER.with_params("paper-no-recovery",
+                       "the paper's flight without the up-down recovery of Section VI "
+                       "(its Fig 6 and 10)", use_recovery=0),
+    _PAPER.with_params("paper-limited",
+                       "the paper's flight with each motor held in [0, r m g / 4]: what a "
+                       "real vehicle with the paper's thrust-to-weight ratio would do",
+                       use_motor_limits=1),
+    Scenario(
+        name="hover-upside-down",
+        description="exactly inverted at rest (half turn about x), hover at [0, 0, 10] m, "
+                    "no wind, motors limited, MRP-EKF in the loop",
+        params={"use_motor_limits": 1, "use_recovery": 1, "attitude_source": 1},
+        start={"p_x": 0.0, "p_y": 0.0, "p_z": 10.0, "sigma_1": 1.0, "sigma_2": 0.0,
+               "sigma_3": 0.0},
+        reference="hover", reference_args={"x": 0.0, "y": 0.0, "z": 10.0},
+        disturbance="none", duration=10.0, transient=5.0),
+)}
+
+
+def get(name: str) -> Scenario:
+    try:
+        return SCENARIOS[name]
+    except KeyError:
+        raise KeyError(f"unknown scenario {name!r}; known: {', '.join(SCENARIOS)}") from None

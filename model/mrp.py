@@ -108,19 +108,24 @@ def _relative_raw(sigma, sigma_c):
     return num / compose_denominator(sigma, sigma_c)
 
 
+#: Eq 53 is evaluated with the shadow of sigma where its denominator falls below this
+DEN_SWITCH = 0.25
+
+
 def relative(sigma, sigma_c):
     """Attitude of B relative to the commanded frame C (Eq 53).
 
     ``R(sigma_e) = R(sigma) R(sigma_c)^T``.  Where the denominator of Eq 53
-    would vanish, sigma is replaced by its shadow (the paper's remedy): of the
-    two sets of sigma the one with the larger denominator is used, and the two
-    denominators can never vanish together.  The result is switched to the
-    short rotation, ``|sigma_e| <= 1``.
+    comes close to zero (below :data:`DEN_SWITCH`), sigma is replaced by its
+    shadow, the paper's remedy, if that denominator is larger; the two can
+    never vanish together.  A small denominator needs ``|sigma| |sigma_c|``
+    near 1, so the shadow used is never that of a tiny sigma.  The result is
+    switched to the short rotation, ``|sigma_e| <= 1``.
     """
     sigma_s = shadow(sigma)
     den = compose_denominator(sigma, sigma_c)
     den_s = compose_denominator(sigma_s, sigma_c)
-    use_shadow = ca.fabs(den_s) > ca.fabs(den)
+    use_shadow = ca.logic_and(ca.fabs(den) < DEN_SWITCH, ca.fabs(den_s) > ca.fabs(den))
     sigma_used = ca.if_else(use_shadow, sigma_s, sigma)
     return switch(_relative_raw(sigma_used, sigma_c))
 
@@ -133,18 +138,21 @@ def from_thrust_direction(u, b=None):
     ``R(sigma_d)^T e3 = a``.  Yaw is left free (no rotation about a).
 
     Degenerate inputs never give NaN: ``u = 0`` gives ``sigma_d = 0`` (level),
-    and ``a = -e3`` (thrust straight down), where the minimal rotation axis is
-    undefined, gives the half turn about the inertial x axis, ``[1, 0, 0]``.
+    and ``a = -e3`` exactly (thrust straight down), where the minimal rotation
+    axis is undefined, gives the half turn about the inertial x axis,
+    ``[1, 0, 0]``.  ``1 + a.b`` is formed as ``|a + b|^2 / 2``, which keeps
+    full accuracy for thrust directions arbitrarily close to straight down.
     """
     if b is None:
         b = ca.SX([0, 0, 1])
     norm_u = ca.norm_2(u)
     a = ca.if_else(norm_u > 0, u / ca.fmax(norm_u, TINY), b)
-    ab = ca.dot(a, b)
-    one_plus = 1 + ab
-    den = one_plus + ca.sqrt(2 * ca.fmax(one_plus, 0))
-    regular = ca.cross(b, a) / ca.fmax(den, TINY)
-    return ca.if_else(one_plus > 1e-12, regular, ca.SX([1, 0, 0]))
+    axis = ca.cross(b, a)
+    # 1 + a.b as |a + b|^2 / 2: no cancellation when a is nearly -b
+    one_plus = 0.5 * ca.dot(a + b, a + b)
+    den = one_plus + ca.sqrt(2 * one_plus)
+    regular = axis / ca.fmax(den, TINY)
+    return ca.if_else(one_plus > TINY, regular, ca.SX([1, 0, 0]))
 
 
 def attitude_error_angle(sigma):

@@ -80,8 +80,9 @@ def shadow_jacobian(sigma):
 
     ``d(-s / s's) / ds = 2 s s' / |s|^4 - I / |s|^2``.
     """
-    s2 = ca.fmax(ca.dot(sigma, sigma), TINY)
-    return 2 * sigma @ sigma.T / s2**2 - ca.SX.eye(3) / s2
+    s2 = ca.dot(sigma, sigma)
+    # guarded where it divides, so that an untaken branch at sigma = 0 stays finite
+    return 2 * sigma @ sigma.T / ca.fmax(s2 * s2, TINY) - ca.SX.eye(3) / ca.fmax(s2, TINY)
 
 
 def shadow_covariance(sigma, P):

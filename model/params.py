@@ -154,12 +154,17 @@ PARAMS: tuple[Param, ...] = (
           "0: the paper's printed J (omega_c_dot - S(omega) omega_c) (Eq 63)",
           "controller", "NOTES.md erratum of Eq 62/63", fmus=("Quadrotor",), **_SWITCH),
     # --- up-down recovery (Section VI, Eq 65-67) ----------------------------------
-    # alpha is not given in the paper.  With alpha = 0.5 each of the two working
-    # motors gives between half (phi near 0) and all (phi = 180 deg) of its maximum
-    # r m g / 4: at phi = 180 deg the full torque is used to start the turn, and as
-    # the tilt shrinks the push (and the rate it leaves for the nominal law to brake
-    # at the cone) is reduced, without dropping below half thrust.
-    Param("alpha", 0.5, "1",
+    # alpha is not given in the paper.  The recovery ends at the cone still turning
+    # fast (~30 rad/s from an inverted start) and the nominal law then has to brake,
+    # overshooting towards 90 deg; a low floor alpha reduces the push late in the turn
+    # and with it the overshoot and the height lost.  Closed loop with the paper's
+    # gains, h = 1 ms, from rest at 45/90/135/179 deg tilt, height lost for alpha =
+    # 0.05: 0.07/0.13/0.39/1.75 m, 0.1: 0.05/0.12/0.40/1.88 m, 0.2: 0.03/0.09/0.41/2.4 m,
+    # 0.5: 0.00/0.05/0.58/4.7 m; the Section VII start loses 1.8 m with 0.1 and 6.4 m
+    # with 0.5.  Below 0.1 the gain at large tilts is marginal while mid tilts (where
+    # the thrust near the cone must carry the weight) start to lose more: 0.1.  (With
+    # use_motor_limits = 0 alpha hardly matters: 0.76 m lost with 0.1, 0.71 m with 0.5.)
+    Param("alpha", 0.1, "1",
           "recovery thrust fraction: F_i = alpha T_m/4 + (1 - alpha) T_m/4 phi/180 (Eq 67)",
           "controller", "not given in the paper; project choice (model/params.py)",
           fmus=("Quadrotor",), lower=0.0, upper=1.0, lower_open=True, upper_open=True),
@@ -175,6 +180,59 @@ PARAMS: tuple[Param, ...] = (
           "0: the controller uses the true attitude and rate; 1: the estimate inputs "
           "sigma_hat, omega_hat (position and velocity are always the true ones)",
           "controller", "project choice", fmus=("Quadrotor",), **_SWITCH),
+    # --- sensors and MRP-EKF (Section III), Python side only -------------------------
+    # The paper gives no noise levels, rates, P0 or Q.  A small quadrotor's attitude
+    # solution from accelerometer + magnetometer: tilt from a vibration-filtered
+    # accelerometer ~0.5-1 deg, heading from a magnetometer 1-2 deg; 1 deg per axis
+    # (isotropic, body axes) as the representative figure, at 100 Hz (the usual output
+    # rate of small-UAV magnetometers, 75-155 Hz).  MEMS gyros (MPU-6000, ICM-20602
+    # class) have 0.004-0.01 deg/s/sqrt(Hz), 0.1-0.2 deg/s over a 500 Hz band; motor
+    # vibration on a small frame raises that several times: 0.01 rad/s (0.57 deg/s),
+    # sampled every communication step (1 kHz with h = 1 ms).  Process noise: the
+    # angular acceleration the model misses (thrust errors of ~5 % of hover thrust on
+    # two motors give 0.05 * 1.05 N * 2 * 0.1785 m / J_1 = 4.4 rad/s2, plus the error
+    # of the torque-disturbance estimate), 5 rad/s2 white over each sample.  P0: the
+    # flight starts the filter from the first measurement, whose MRP error is
+    # (1 + |sigma|^2)/4 * 1 deg <= 0.0087 (attitude) and 0.01 rad/s (rate): 0.01 and
+    # 0.02 rad/s cover it at any attitude.
+    Param("sensor_attitude_std", math.radians(1.0), "rad",
+          "standard deviation of each body-axis component of the rotation-vector error "
+          "of the attitude solution (accelerometer + magnetometer)",
+          "estimator", "project choice (model/params.py): small-UAV accel + mag solution",
+          fmus=(), **_POS),
+    Param("sensor_attitude_rate", 100.0, "1/s",
+          "rate of the attitude solution, Hz; it arrives every "
+          "round(communication rate / sensor_attitude_rate) steps (at least every step)",
+          "estimator", "project choice (model/params.py): typical magnetometer rate",
+          fmus=(), **_POS),
+    Param("sensor_gyro_std", 0.01, "rad/s",
+          "standard deviation of the gyro noise per axis; the gyro is sampled every "
+          "communication step",
+          "estimator", "project choice (model/params.py): MEMS gyro with vibration",
+          fmus=(), **_POS),
+    Param("sensor_shadow_threshold", 0.9, "1",
+          "with use_shadow, an attitude solution with |sigma| above this (rotation "
+          "> 4 atan(0.9) = 167 deg) is reported in the shadow set",
+          "estimator", "project choice (model/params.py): exercises the residual rule "
+          "of Section III near 180 deg", fmus=(), lower=0.0, upper=1.0),
+    Param("sensor_shadow_probability", 0.5, "1",
+          "probability, per attitude sample, that the solver reports in the shadow set "
+          "above sensor_shadow_threshold (use_shadow = 1)",
+          "estimator", "project choice (model/params.py): either set equally likely",
+          fmus=(), lower=0.0, upper=1.0),
+    Param("ekf_omega_dot_std", 5.0, "rad/s2",
+          "process noise of the rate equation: standard deviation of the unmodelled "
+          "angular acceleration, white over each sample (Q = std^2 Ts I, Eq 12, 17)",
+          "estimator", "project choice (model/params.py): ~5 % thrust error",
+          fmus=(), **_POS),
+    Param("ekf_P0_sigma_std", 0.01, "1",
+          "initial standard deviation of each MRP component of the estimate (P0)",
+          "estimator", "project choice (model/params.py): error of the first attitude "
+          "solution", fmus=(), **_POS),
+    Param("ekf_P0_omega_std", 0.02, "rad/s",
+          "initial standard deviation of each body-rate component of the estimate (P0)",
+          "estimator", "project choice (model/params.py): twice the gyro noise",
+          fmus=(), **_POS),
 )
 
 #: Parameter names in vector order.

@@ -2,11 +2,11 @@
 #ifndef MRPQUAD_CONFIG_H
 #define MRPQUAD_CONFIG_H
 #define MODEL_IDENTIFIER "QuadrotorPlant"
-#define MODEL_GUID "{a86a6422-f405-5da3-89ff-7c8a8b1f4885}"
+#define MODEL_GUID "{925887e2-b3f3-5a59-910d-bcd96137cbfd}"
 #define MODEL_HAS_ME 1
 #define MODEL_NX 12
 #define MODEL_NU 10
-#define MODEL_NP 26
+#define MODEL_NP 34
 #define MODEL_NY 0
 #define MODEL_NZ 0
 #define N_REAL_VARS 42
@@ -38,6 +38,14 @@
 #define P_CONE_ANGLE 23
 #define P_USE_RECOVERY 24
 #define P_ATTITUDE_SOURCE 25
+#define P_SENSOR_ATTITUDE_STD 26
+#define P_SENSOR_ATTITUDE_RATE 27
+#define P_SENSOR_GYRO_STD 28
+#define P_SENSOR_SHADOW_THRESHOLD 29
+#define P_SENSOR_SHADOW_PROBABILITY 30
+#define P_EKF_OMEGA_DOT_STD 31
+#define P_EKF_P0_SIGMA_STD 32
+#define P_EKF_P0_OMEGA_STD 33
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1
@@ -51,6 +59,17 @@
 #define X_OMEGA_1 9
 #define X_OMEGA_2 10
 #define X_OMEGA_3 11
+/* index of each input in u[] */
+#define U_F_1 0
+#define U_F_2 1
+#define U_F_3 2
+#define U_F_4 3
+#define U_D_X 4
+#define U_D_Y 5
+#define U_D_Z 6
+#define U_TAU_D_1 7
+#define U_TAU_D_2 8
+#define U_TAU_D_3 9
 #define STATE_NAME_LIST {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3"}
 #define DERIVATIVE_NAME_LIST {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)"}
 #endif

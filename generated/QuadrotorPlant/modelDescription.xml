@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="QuadrotorPlant"
-  guid="{a86a6422-f405-5da3-89ff-7c8a8b1f4885}"
+  guid="{925887e2-b3f3-5a59-910d-bcd96137cbfd}"
   description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"

@@ -51,8 +51,8 @@ static const VarInfo INT_VARS[MRPQUAD_MAX1(N_INT_VARS)] = {
     {"use_motor_limits", KIND_PARAM, 8}, /* vr 0 */
     {"n_substeps", KIND_PARAM, 9}, /* vr 1 */
 };
-static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source"};
-static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.5, 30.0, 1.0, 0.0};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02};
 static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
@@ -80,9 +80,18 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 1, 1, 0.0, 180.0}, /* 0 < cone_angle < 180 */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_recovery <= 1 */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= attitude_source <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < sensor_attitude_std */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < sensor_attitude_rate */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < sensor_gyro_std */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= sensor_shadow_threshold <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= sensor_shadow_probability <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_omega_dot_std */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_sigma_std */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_omega_std */
 };
 static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double U_START[MODEL_NU] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const char *const STATE_NAMES[MODEL_NX] = STATE_NAME_LIST;
+static const double Z_START[MRPQUAD_MAX1(MODEL_NZ)] = {0.0};
 
 #endif

@@ -755,10 +755,11 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a5=arg[0]? arg[0][2] : 0;
   a6=casadi_sq(a5);
   a3=(a3+a6);
-  a6=1.0000000000000000e-300;
-  a3=casadi_fmax(a3,a6);
   a6=casadi_sq(a3);
+  a7=1.0000000000000000e-300;
+  a6=casadi_fmax(a6,a7);
   a2=(a2/a6);
+  a3=casadi_fmax(a3,a7);
   a7=(1./a3);
   a2=(a2-a7);
   if (res[0]!=0) res[0][0]=a2;
@@ -882,10 +883,11 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=arg[0]? arg[0][2] : 0;
   a06=casadi_sq(a05);
   a03=(a03+a06);
-  a06=1.0000000000000000e-300;
-  a03=casadi_fmax(a03,a06);
   a06=casadi_sq(a03);
+  a07=1.0000000000000000e-300;
+  a06=casadi_fmax(a06,a07);
   a02=(a02/a06);
+  a03=casadi_fmax(a03,a07);
   a07=(1./a03);
   a02=(a02-a07);
   a07=arg[1]? arg[1][0] : 0;

@@ -1,0 +1,410 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="Quadrotor"
+  guid="{17a9d192-60bc-52b6-b87c-485e9688536d}"
+  description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); controller sampled once per communication step, plant by fixed-step RK4"
+  generationTool="mrpquad codegen (CasADi 3.8.2)"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Quadrotor" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" canHandleVariableCommunicationStepSize="true" providesDirectionalDerivative="false">
+    <SourceFiles>
+      <File name="fmu.c"/>
+      <File name="quadrotor_model.c"/>
+      <File name="mrpquad_plant.c"/>
+      <File name="mrpquad_control.c"/>
+    </SourceFiles>
+  </CoSimulation>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="1/(kg.m2)"><BaseUnit kg="-1" m="-2"/></Unit>
+    <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.m.s"><BaseUnit kg="1" m="2" s="-1"/></Unit>
+    <Unit name="deg"><BaseUnit rad="1" factor="0.017453292519943295"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
+    <Unit name="s/m"><BaseUnit s="1" m="-1"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Rejected calls and values, non-finite results (always logged)"/>
+    <Category name="logEvents" description="MRP shadow-set switches"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- 1 -->
+    <ScalarVariable name="p_x" valueReference="0" causality="output" variability="continuous" initial="exact" description="position in the inertial frame, x component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 2 -->
+    <ScalarVariable name="p_y" valueReference="1" causality="output" variability="continuous" initial="exact" description="position in the inertial frame, y component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 3 -->
+    <ScalarVariable name="p_z" valueReference="2" causality="output" variability="continuous" initial="exact" description="position in the inertial frame, z component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 4 -->
+    <ScalarVariable name="v_x" valueReference="3" causality="output" variability="continuous" initial="exact" description="velocity in the inertial frame, x component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 5 -->
+    <ScalarVariable name="v_y" valueReference="4" causality="output" variability="continuous" initial="exact" description="velocity in the inertial frame, y component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 6 -->
+    <ScalarVariable name="v_z" valueReference="5" causality="output" variability="continuous" initial="exact" description="velocity in the inertial frame, z component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 7 -->
+    <ScalarVariable name="sigma_1" valueReference="6" causality="output" variability="continuous" initial="exact" description="MRP of the body frame relative to the inertial frame, 1 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 8 -->
+    <ScalarVariable name="sigma_2" valueReference="7" causality="output" variability="continuous" initial="exact" description="MRP of the body frame relative to the inertial frame, 2 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 9 -->
+    <ScalarVariable name="sigma_3" valueReference="8" causality="output" variability="continuous" initial="exact" description="MRP of the body frame relative to the inertial frame, 3 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 10 -->
+    <ScalarVariable name="omega_1" valueReference="9" causality="output" variability="continuous" initial="exact" description="body angular velocity in the body frame, 1 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 11 -->
+    <ScalarVariable name="omega_2" valueReference="10" causality="output" variability="continuous" initial="exact" description="body angular velocity in the body frame, 2 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 12 -->
+    <ScalarVariable name="omega_3" valueReference="11" causality="output" variability="continuous" initial="exact" description="body angular velocity in the body frame, 3 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 13 -->
+    <ScalarVariable name="p_d_x" valueReference="12" causality="input" variability="continuous" description="desired position, inertial frame, x component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 14 -->
+    <ScalarVariable name="p_d_y" valueReference="13" causality="input" variability="continuous" description="desired position, inertial frame, y component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 15 -->
+    <ScalarVariable name="p_d_z" valueReference="14" causality="input" variability="continuous" description="desired position, inertial frame, z component">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 16 -->
+    <ScalarVariable name="v_d_x" valueReference="15" causality="input" variability="continuous" description="desired velocity, inertial frame, x component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 17 -->
+    <ScalarVariable name="v_d_y" valueReference="16" causality="input" variability="continuous" description="desired velocity, inertial frame, y component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 18 -->
+    <ScalarVariable name="v_d_z" valueReference="17" causality="input" variability="continuous" description="desired velocity, inertial frame, z component">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 19 -->
+    <ScalarVariable name="a_d_x" valueReference="18" causality="input" variability="continuous" description="desired acceleration (feed-forward of Eq 38), inertial frame, x component">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 20 -->
+    <ScalarVariable name="a_d_y" valueReference="19" causality="input" variability="continuous" description="desired acceleration (feed-forward of Eq 38), inertial frame, y component">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 21 -->
+    <ScalarVariable name="a_d_z" valueReference="20" causality="input" variability="continuous" description="desired acceleration (feed-forward of Eq 38), inertial frame, z component">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 22 -->
+    <ScalarVariable name="sigma_hat_1" valueReference="21" causality="input" variability="continuous" description="estimated MRP (used when attitude_source = 1), 1 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 23 -->
+    <ScalarVariable name="sigma_hat_2" valueReference="22" causality="input" variability="continuous" description="estimated MRP (used when attitude_source = 1), 2 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 24 -->
+    <ScalarVariable name="sigma_hat_3" valueReference="23" causality="input" variability="continuous" description="estimated MRP (used when attitude_source = 1), 3 component">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 25 -->
+    <ScalarVariable name="omega_hat_1" valueReference="24" causality="input" variability="continuous" description="estimated body rate (used when attitude_source = 1), 1 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 26 -->
+    <ScalarVariable name="omega_hat_2" valueReference="25" causality="input" variability="continuous" description="estimated body rate (used when attitude_source = 1), 2 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 27 -->
+    <ScalarVariable name="omega_hat_3" valueReference="26" causality="input" variability="continuous" description="estimated body rate (used when attitude_source = 1), 3 component">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- 28 -->
+    <ScalarVariable name="d_x" valueReference="27" causality="input" variability="continuous" description="force disturbance in the inertial frame, x component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 29 -->
+    <ScalarVariable name="d_y" valueReference="28" causality="input" variability="continuous" description="force disturbance in the inertial frame, y component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 30 -->
+    <ScalarVariable name="d_z" valueReference="29" causality="input" variability="continuous" description="force disturbance in the inertial frame, z component">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 31 -->
+    <ScalarVariable name="tau_d_1" valueReference="30" causality="input" variability="continuous" description="torque disturbance in the body frame, 1 component">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 32 -->
+    <ScalarVariable name="tau_d_2" valueReference="31" causality="input" variability="continuous" description="torque disturbance in the body frame, 2 component">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 33 -->
+    <ScalarVariable name="tau_d_3" valueReference="32" causality="input" variability="continuous" description="torque disturbance in the body frame, 3 component">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 34 -->
+    <ScalarVariable name="F_1" valueReference="33" causality="output" variability="continuous" description="motor thrust along body z, 1 component, applied (after limits), held over the step">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="F_2" valueReference="34" causality="output" variability="continuous" description="motor thrust along body z, 2 component, applied (after limits), held over the step">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="F_3" valueReference="35" causality="output" variability="continuous" description="motor thrust along body z, 3 component, applied (after limits), held over the step">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="F_4" valueReference="36" causality="output" variability="continuous" description="motor thrust along body z, 4 component, applied (after limits), held over the step">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 38 -->
+    <ScalarVariable name="f_B" valueReference="37" causality="output" variability="continuous" description="applied total thrust along body z (Eq 10, after limits)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 39 -->
+    <ScalarVariable name="tau_1" valueReference="38" causality="output" variability="continuous" description="applied control torque in the body frame (after limits), 1 component">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 40 -->
+    <ScalarVariable name="tau_2" valueReference="39" causality="output" variability="continuous" description="applied control torque in the body frame (after limits), 2 component">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 41 -->
+    <ScalarVariable name="tau_3" valueReference="40" causality="output" variability="continuous" description="applied control torque in the body frame (after limits), 3 component">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 42 -->
+    <ScalarVariable name="d_hat_x" valueReference="41" causality="output" variability="continuous" description="estimated force disturbance in the inertial frame (Eq 28), x component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 43 -->
+    <ScalarVariable name="d_hat_y" valueReference="42" causality="output" variability="continuous" description="estimated force disturbance in the inertial frame (Eq 28), y component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 44 -->
+    <ScalarVariable name="d_hat_z" valueReference="43" causality="output" variability="continuous" description="estimated force disturbance in the inertial frame (Eq 28), z component">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- 45 -->
+    <ScalarVariable name="tau_d_hat_1" valueReference="44" causality="output" variability="continuous" description="estimated torque disturbance in the body frame (Eq 32), 1 component">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 46 -->
+    <ScalarVariable name="tau_d_hat_2" valueReference="45" causality="output" variability="continuous" description="estimated torque disturbance in the body frame (Eq 32), 2 component">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 47 -->
+    <ScalarVariable name="tau_d_hat_3" valueReference="46" causality="output" variability="continuous" description="estimated torque disturbance in the body frame (Eq 32), 3 component">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- 48 -->
+    <ScalarVariable name="sigma_c_1" valueReference="47" causality="output" variability="continuous" description="commanded attitude used in this step (Eq 51), 1 component">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 49 -->
+    <ScalarVariable name="sigma_c_2" valueReference="48" causality="output" variability="continuous" description="commanded attitude used in this step (Eq 51), 2 component">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 50 -->
+    <ScalarVariable name="sigma_c_3" valueReference="49" causality="output" variability="continuous" description="commanded attitude used in this step (Eq 51), 3 component">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 51 -->
+    <ScalarVariable name="phi" valueReference="50" causality="output" variability="continuous" description="tilt of the body z axis from the inertial z axis (Eq 65)">
+      <Real unit="deg"/>
+    </ScalarVariable>
+    <!-- 52 -->
+    <ScalarVariable name="recovery" valueReference="51" causality="output" variability="continuous" description="1 while the up-down recovery of Section VI is active">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 53 -->
+    <ScalarVariable name="m" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="vehicle mass (0 &lt; m; Fig 4)">
+      <Real unit="kg" min="0.0" start="0.429"/>
+    </ScalarVariable>
+    <!-- 54 -->
+    <ScalarVariable name="d" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="arm offset: motor i sits at (+-d, +-d, 0) in the body frame (Eq 10, Eq 66) (0 &lt; d; Fig 4)">
+      <Real unit="m" min="0.0" start="0.1785"/>
+    </ScalarVariable>
+    <!-- 55 -->
+    <ScalarVariable name="c" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="yaw moment per unit thrust (moment-force coefficient, Eq 10) (0 &lt;= c; Fig 4)">
+      <Real unit="m" min="0.0" start="0.03"/>
+    </ScalarVariable>
+    <!-- 56 -->
+    <ScalarVariable name="r" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="thrust-to-weight ratio; each motor gives at most r m g / 4 (0 &lt; r; Fig 4)">
+      <Real unit="1" min="0.0" start="3.82"/>
+    </ScalarVariable>
+    <!-- 57 -->
+    <ScalarVariable name="J_1" valueReference="56" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body x (0 &lt; J_1; Fig 4)">
+      <Real unit="kg.m2" min="0.0" start="0.004238"/>
+    </ScalarVariable>
+    <!-- 58 -->
+    <ScalarVariable name="J_2" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body y (0 &lt; J_2; Fig 4)">
+      <Real unit="kg.m2" min="0.0" start="0.004986"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="J_3" valueReference="58" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body z (0 &lt; J_3; Fig 4)">
+      <Real unit="kg.m2" min="0.0" start="0.008804"/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="g" valueReference="59" causality="parameter" variability="fixed" initial="exact" description="gravitational acceleration along -z of the inertial frame (0 &lt;= g; not given in the paper; standard value)">
+      <Real unit="m/s2" min="0.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 61 -->
+    <ScalarVariable name="use_motor_limits" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="1: each motor thrust F_i is held in [0, r m g / 4]; 0: thrusts are unlimited (0 &lt;= use_motor_limits &lt;= 1; motor bound from r of Fig 4)">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="n_substeps" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="RK4 substeps per communication step of the co-simulation solver (1 &lt;= n_substeps &lt;= 10000; project choice)">
+      <Integer min="1" max="10000" start="1"/>
+    </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="L" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="force disturbance observer gain; the estimate d_hat converges as exp(-L t) (Eq 24-28) (0 &lt; L; not given in the paper; project choice (model/params.py))">
+      <Real unit="1/s" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="L_r" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="torque disturbance observer gain; tau_d_hat converges as exp(-L_r t) (Eq 32) (0 &lt; L_r; not given in the paper; project choice (model/params.py))">
+      <Real unit="1/s" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="K_p" valueReference="62" causality="parameter" variability="fixed" initial="exact" description="outer-loop position gain inside tanh (Eq 38) (0 &lt; K_p; Section VII)">
+      <Real unit="1/m" min="0.0" start="4.0"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="K_d" valueReference="63" causality="parameter" variability="fixed" initial="exact" description="outer-loop velocity gain inside tanh (Eq 38) (0 &lt; K_d; Section VII)">
+      <Real unit="s/m" min="0.0" start="3.0"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="lambda_1" valueReference="64" causality="parameter" variability="fixed" initial="exact" description="bound of the position term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_1; Section VII)">
+      <Real unit="m/s2" min="0.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- 68 -->
+    <ScalarVariable name="lambda_2" valueReference="65" causality="parameter" variability="fixed" initial="exact" description="bound of the velocity term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_2; Section VII)">
+      <Real unit="m/s2" min="0.0" start="2.5"/>
+    </ScalarVariable>
+    <!-- 69 -->
+    <ScalarVariable name="zeta" valueReference="66" causality="parameter" variability="fixed" initial="exact" description="damping ratio of the command filter (Eq 51) (0 &lt; zeta; not given in the paper; project choice (model/params.py))">
+      <Real unit="1" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 70 -->
+    <ScalarVariable name="omega_n" valueReference="67" causality="parameter" variability="fixed" initial="exact" description="natural frequency of the command filter (Eq 51) (0 &lt; omega_n; not given in the paper; project choice (model/params.py))">
+      <Real unit="rad/s" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- 71 -->
+    <ScalarVariable name="K_r" valueReference="68" causality="parameter" variability="fixed" initial="exact" description="attitude gain K_r (times identity) of the inner loop (Eq 56, 63) (0 &lt; K_r; Section VII)">
+      <Real unit="N.m" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="Q_r" valueReference="69" causality="parameter" variability="fixed" initial="exact" description="rate gain, the paper's Q-acute (times identity) of the inner loop (Eq 61, 63) (0 &lt; Q_r; Section VII)">
+      <Real unit="N.m.s" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="K_I" valueReference="70" causality="parameter" variability="fixed" initial="exact" description="integral gain K_I (times identity) of the inner loop (Eq 56-63) (0 &lt; K_I; Section VII)">
+      <Real unit="1/(kg.m2)" min="0.0" start="0.003"/>
+    </ScalarVariable>
+    <!-- 74 -->
+    <ScalarVariable name="use_exact_feedforward" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="1: feed-forward J (R_e omega_c_dot - S(omega) R_e omega_c) (exact, NOTES.md); 0: the paper's printed J (omega_c_dot - S(omega) omega_c) (Eq 63) (0 &lt;= use_exact_feedforward &lt;= 1; NOTES.md erratum of Eq 62/63)">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- 75 -->
+    <ScalarVariable name="alpha" valueReference="71" causality="parameter" variability="fixed" initial="exact" description="recovery thrust fraction: F_i = alpha T_m/4 + (1 - alpha) T_m/4 phi/180 (Eq 67) (0 &lt; alpha &lt; 1; not given in the paper; project choice (model/params.py))">
+      <Real unit="1" min="0.0" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 76 -->
+    <ScalarVariable name="cone_angle" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="tilt below which the recovery of Section VI ends for good (Eq 65-67) (0 &lt; cone_angle &lt; 180; Section VI)">
+      <Real unit="deg" min="0.0" max="180.0" start="30.0"/>
+    </ScalarVariable>
+    <!-- 77 -->
+    <ScalarVariable name="use_recovery" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="1: Section VI's up-down recovery from the start of the flight until the tilt first drops to cone_angle; 0: off (0 &lt;= use_recovery &lt;= 1; Section VI)">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- 78 -->
+    <ScalarVariable name="attitude_source" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="0: the controller uses the true attitude and rate; 1: the estimate inputs sigma_hat, omega_hat (position and velocity are always the true ones) (0 &lt;= attitude_source &lt;= 1; project choice)">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,131 @@
+/* Quadrotor: variable tables rendered by codegen from model/. */
+/* Included by fmu.c only. */
+#ifndef MRPQUAD_TABLES_H
+#define MRPQUAD_TABLES_H
+
+static const VarInfo REAL_VARS[MRPQUAD_MAX1(N_REAL_VARS)] = {
+    {"p_x", KIND_STATE, 0}, /* vr 0 */
+    {"p_y", KIND_STATE, 1}, /* vr 1 */
+    {"p_z", KIND_STATE, 2}, /* vr 2 */
+    {"v_x", KIND_STATE, 3}, /* vr 3 */
+    {"v_y", KIND_STATE, 4}, /* vr 4 */
+    {"v_z", KIND_STATE, 5}, /* vr 5 */
+    {"sigma_1", KIND_STATE, 6}, /* vr 6 */
+    {"sigma_2", KIND_STATE, 7}, /* vr 7 */
+    {"sigma_3", KIND_STATE, 8}, /* vr 8 */
+    {"omega_1", KIND_STATE, 9}, /* vr 9 */
+    {"omega_2", KIND_STATE, 10}, /* vr 10 */
+    {"omega_3", KIND_STATE, 11}, /* vr 11 */
+    {"p_d_x", KIND_INPUT, 0}, /* vr 12 */
+    {"p_d_y", KIND_INPUT, 1}, /* vr 13 */
+    {"p_d_z", KIND_INPUT, 2}, /* vr 14 */
+    {"v_d_x", KIND_INPUT, 3}, /* vr 15 */
+    {"v_d_y", KIND_INPUT, 4}, /* vr 16 */
+    {"v_d_z", KIND_INPUT, 5}, /* vr 17 */
+    {"a_d_x", KIND_INPUT, 6}, /* vr 18 */
+    {"a_d_y", KIND_INPUT, 7}, /* vr 19 */
+    {"a_d_z", KIND_INPUT, 8}, /* vr 20 */
+    {"sigma_hat_1", KIND_INPUT, 9}, /* vr 21 */
+    {"sigma_hat_2", KIND_INPUT, 10}, /* vr 22 */
+    {"sigma_hat_3", KIND_INPUT, 11}, /* vr 23 */
+    {"omega_hat_1", KIND_INPUT, 12}, /* vr 24 */
+    {"omega_hat_2", KIND_INPUT, 13}, /* vr 25 */
+    {"omega_hat_3", KIND_INPUT, 14}, /* vr 26 */
+    {"d_x", KIND_INPUT, 15}, /* vr 27 */
+    {"d_y", KIND_INPUT, 16}, /* vr 28 */
+    {"d_z", KIND_INPUT, 17}, /* vr 29 */
+    {"tau_d_1", KIND_INPUT, 18}, /* vr 30 */
+    {"tau_d_2", KIND_INPUT, 19}, /* vr 31 */
+    {"tau_d_3", KIND_INPUT, 20}, /* vr 32 */
+    {"F_1", KIND_OUTPUT, 0}, /* vr 33 */
+    {"F_2", KIND_OUTPUT, 1}, /* vr 34 */
+    {"F_3", KIND_OUTPUT, 2}, /* vr 35 */
+    {"F_4", KIND_OUTPUT, 3}, /* vr 36 */
+    {"f_B", KIND_OUTPUT, 4}, /* vr 37 */
+    {"tau_1", KIND_OUTPUT, 5}, /* vr 38 */
+    {"tau_2", KIND_OUTPUT, 6}, /* vr 39 */
+    {"tau_3", KIND_OUTPUT, 7}, /* vr 40 */
+    {"d_hat_x", KIND_OUTPUT, 8}, /* vr 41 */
+    {"d_hat_y", KIND_OUTPUT, 9}, /* vr 42 */
+    {"d_hat_z", KIND_OUTPUT, 10}, /* vr 43 */
+    {"tau_d_hat_1", KIND_OUTPUT, 11}, /* vr 44 */
+    {"tau_d_hat_2", KIND_OUTPUT, 12}, /* vr 45 */
+    {"tau_d_hat_3", KIND_OUTPUT, 13}, /* vr 46 */
+    {"sigma_c_1", KIND_OUTPUT, 14}, /* vr 47 */
+    {"sigma_c_2", KIND_OUTPUT, 15}, /* vr 48 */
+    {"sigma_c_3", KIND_OUTPUT, 16}, /* vr 49 */
+    {"phi", KIND_OUTPUT, 17}, /* vr 50 */
+    {"recovery", KIND_OUTPUT, 18}, /* vr 51 */
+    {"m", KIND_PARAM, 0}, /* vr 52 */
+    {"d", KIND_PARAM, 1}, /* vr 53 */
+    {"c", KIND_PARAM, 2}, /* vr 54 */
+    {"r", KIND_PARAM, 3}, /* vr 55 */
+    {"J_1", KIND_PARAM, 4}, /* vr 56 */
+    {"J_2", KIND_PARAM, 5}, /* vr 57 */
+    {"J_3", KIND_PARAM, 6}, /* vr 58 */
+    {"g", KIND_PARAM, 7}, /* vr 59 */
+    {"L", KIND_PARAM, 10}, /* vr 60 */
+    {"L_r", KIND_PARAM, 11}, /* vr 61 */
+    {"K_p", KIND_PARAM, 12}, /* vr 62 */
+    {"K_d", KIND_PARAM, 13}, /* vr 63 */
+    {"lambda_1", KIND_PARAM, 14}, /* vr 64 */
+    {"lambda_2", KIND_PARAM, 15}, /* vr 65 */
+    {"zeta", KIND_PARAM, 16}, /* vr 66 */
+    {"omega_n", KIND_PARAM, 17}, /* vr 67 */
+    {"K_r", KIND_PARAM, 18}, /* vr 68 */
+    {"Q_r", KIND_PARAM, 19}, /* vr 69 */
+    {"K_I", KIND_PARAM, 20}, /* vr 70 */
+    {"alpha", KIND_PARAM, 22}, /* vr 71 */
+    {"cone_angle", KIND_PARAM, 23}, /* vr 72 */
+};
+static const VarInfo INT_VARS[MRPQUAD_MAX1(N_INT_VARS)] = {
+    {"use_motor_limits", KIND_PARAM, 8}, /* vr 0 */
+    {"n_substeps", KIND_PARAM, 9}, /* vr 1 */
+    {"use_exact_feedforward", KIND_PARAM, 21}, /* vr 2 */
+    {"use_recovery", KIND_PARAM, 24}, /* vr 3 */
+    {"attitude_source", KIND_PARAM, 25}, /* vr 4 */
+};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02};
+static const Bound P_BOUNDS[MODEL_NP] = {
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= c */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_2 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_3 */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= g */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_motor_limits <= 1 */
+    {1, 0, 1, 0, 1.0, 10000.0}, /* 1 <= n_substeps <= 10000 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L_r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_p */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_d */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lambda_1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lambda_2 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < zeta */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < omega_n */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < Q_r */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < K_I */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_exact_feedforward <= 1 */
+    {1, 1, 1, 1, 0.0, 1.0}, /* 0 < alpha < 1 */
+    {1, 1, 1, 1, 0.0, 180.0}, /* 0 < cone_angle < 180 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_recovery <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= attitude_source <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < sensor_attitude_std */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < sensor_attitude_rate */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < sensor_gyro_std */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= sensor_shadow_threshold <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= sensor_shadow_probability <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_omega_dot_std */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_sigma_std */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_omega_std */
+};
+static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const double U_START[MODEL_NU] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const char *const STATE_NAMES[MODEL_NX] = STATE_NAME_LIST;
+static const double Z_START[MRPQUAD_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+
+#endif

@@ -1,0 +1,183 @@
+"""Sensor models and the full MRP-EKF step (Section III), symbolic.
+
+:func:`exports` lists the functions that codegen generates into
+``generated/c/mrpquad_estimator.c``: ``(name, {input: SX}, {output: SX})``.
+
+``sensor_attitude``
+    ``(sigma_true[3], noise_rotvec[3], use_shadow[1], p[NP]) -> sigma_meas[3]``.
+    The attitude solution of an accelerometer + magnetometer (the paper's
+    "noisy MRP"): the true attitude followed by a small rotation ``delta`` about
+    body axes, ``R_meas = R(delta) R(sigma_true)``, with ``delta`` the MRP of the
+    rotation vector ``noise_rotvec`` (``n tan(|theta|/4)``), reported with
+    ``|sigma_meas| <= 1``, except that with ``use_shadow = 1`` a solution with
+    ``|sigma_meas| > sensor_shadow_threshold`` is reported in the shadow set (as
+    a real attitude solver, which knows nothing of the estimator's set, may do).
+
+``ekf_step``
+    ``(x[6], P[6x6], tau[3], tau_d[3], z[6], have_attitude[1], p[NP], Ts[1])
+    -> (x_next[6], P_next[6x6], x_prior[6], P_prior[6x6], residual[6], nis[1],
+    meas_shadow[1])``.  One sample of the filter:
+
+    a. prediction over ``Ts`` (:func:`model.ekf.predict`: RK4 of x and P, torques
+       held) with ``Q = ekf_omega_dot_std^2 Ts I`` (see :func:`process_noise`);
+    b. shadow switch of the prior with the covariance map of Eq 20-21;
+    c. residual of Eq 22 with Section III's ambiguity rule (:func:`residual`);
+    d. Kalman gain (Eq 15) and Joseph update (Eq 14 corrected), with ``H = I6``
+       when an attitude solution arrived (``have_attitude = 1``) and
+       ``H = [0 I3]`` (gyro only) otherwise; both are built, ``if_else`` picks;
+    e. shadow switch of the posterior with the covariance map.
+
+    ``x_prior``/``P_prior`` are the result of (a)-(b); ``residual`` is the
+    residual used (attitude rows 0 without an attitude solution); ``nis`` is
+    ``y' S^-1 y`` of the rows used (chi-square with 6 resp. 3 degrees of
+    freedom for a consistent filter); ``meas_shadow`` is 1 when the rule used
+    the shadow of the measured MRP.
+"""
+from __future__ import annotations
+
+import casadi as ca
+
+from . import ekf, mrp
+from .params import Symbols, symbols
+
+#: Section III's ambiguity rule tries the shadow of the measurement only when
+#: ``|sigma_meas| > 1/3`` (for ``|sigma_hat| <= 1`` the original set is always
+#: the closer one below that).
+AMBIGUITY_NORM = 1.0 / 3.0
+
+
+def mrp_from_rotvec(theta):
+    """MRP ``n tan(|theta| / 4)`` of the rotation vector ``theta`` (NaN-safe at 0).
+
+    ``tan(x/4)/x`` is replaced by its series ``1/4 + x^2/192`` below
+    ``|theta| = 1e-4`` (relative error < 1e-18).  Valid for ``|theta| < 2 pi``.
+    """
+    th2 = ca.dot(theta, theta)
+    th = ca.sqrt(th2)
+    small = th < 1e-4
+    scale = ca.if_else(small, 0.25 + th2 / 192.0, ca.tan(th / 4) / ca.fmax(th, 1e-300))
+    return scale * theta
+
+
+def sensor_attitude(sigma_true, noise_rotvec, use_shadow, P: Symbols):
+    """The noisy attitude solution (see the module docstring).
+
+    ``R(sigma_meas) = R(delta) R(sigma_true)``: with ``relative(a, b)`` giving
+    ``R(a) R(b)^T`` (Eq 53) and ``R(-sigma) = R(sigma)^T`` this is
+    ``relative(delta, -sigma_true)``, already switched to ``|.| <= 1``.
+    """
+    delta = mrp_from_rotvec(noise_rotvec)
+    s = mrp.relative(delta, -sigma_true)
+    s2 = ca.dot(s, s)
+    report_shadow = ca.logic_and(use_shadow > 0.5, s2 > P.sensor_shadow_threshold ** 2)
+    return ca.if_else(report_shadow, mrp.shadow(s), s)
+
+
+def switch_state(x, P_cov):
+    """Eq 20-21: ``x, P`` in the shadow set when ``|sigma| > 1``, else unchanged."""
+    sigma = x[0:3]
+    out = ca.dot(sigma, sigma) > 1
+    xs = ca.vertcat(mrp.shadow(sigma), x[3:6])
+    return (ca.if_else(out, xs, x),
+            ca.if_else(out, mrp.shadow_covariance(sigma, P_cov), P_cov))
+
+
+def residual(sigma_meas, sigma_hat):
+    """``y1`` of Eq 22 with Section III's ambiguity rule, and whether the shadow
+    of the measurement was used.
+
+    ``y1 = sigma_meas - sigma_hat``; if ``|sigma_meas| > 1/3`` the shadow of the
+    measurement is tried too and the smaller residual kept.
+    """
+    y = sigma_meas - sigma_hat
+    ys = mrp.shadow(sigma_meas) - sigma_hat
+    use = ca.logic_and(ca.dot(sigma_meas, sigma_meas) > AMBIGUITY_NORM ** 2,
+                       ca.dot(ys, ys) < ca.dot(y, y))
+    return ca.if_else(use, ys, y), use
+
+
+def process_noise(P: Symbols, Ts):
+    """Spectral density of the rate-equation noise (Eq 12, 17), 3 x 3.
+
+    The unmodelled angular acceleration is white over each sample with
+    standard deviation ``ekf_omega_dot_std`` (rad/s2) and held over ``Ts``: it
+    adds ``(q Ts)^2`` to the rate variance per sample, which the continuous
+    ``G Q G'`` of Eq 12 reproduces with ``Q = q^2 Ts I``.
+    """
+    return P.ekf_omega_dot_std ** 2 * Ts * ca.SX.eye(3)
+
+
+def attitude_noise_variance(sigma_hat, P: Symbols):
+    """Variance of the attitude solution in MRP units at ``sigma_hat``.
+
+    A body rotation ``theta`` moves sigma by ``G(sigma) theta`` (Eq 3), and
+    ``G G' = ((1 + s's)/4)^2 I``, so isotropic angle noise of standard deviation
+    ``sensor_attitude_std`` is isotropic in the MRP chart with variance
+    ``((1 + s's)/4)^2 std^2``: ``std^2/16`` at the identity, 4 times that at
+    ``|sigma| = 1``.  Evaluated at the prior, as the measurement Jacobian is.
+    """
+    s2 = ca.dot(sigma_hat, sigma_hat)
+    return ((1 + s2) / 4) ** 2 * P.sensor_attitude_std ** 2
+
+
+def _joseph(P_cov, H, Rm, y):
+    """Eq 15 and Eq 14 (Joseph form, corrected): ``(dx, P+, nis)``."""
+    S = H @ P_cov @ H.T + Rm
+    S = 0.5 * (S + S.T)
+    K = ca.solve(S, H @ P_cov).T          # K = P H' S^-1 (S and P symmetric)
+    A = ca.SX.eye(P_cov.shape[0]) - K @ H
+    Pp = A @ P_cov @ A.T + K @ Rm @ K.T
+    nis = ca.dot(y, ca.solve(S, y))
+    return K @ y, 0.5 * (Pp + Pp.T), nis
+
+
+def ekf_step(x, P_cov, tau, tau_d, z, have_attitude, P: Symbols, Ts):
+    """One sample of the MRP-EKF (see the module docstring).  Returns a dict."""
+    Q = process_noise(P, Ts)
+    xp, Pp = ekf.predict(x, P_cov, tau, tau_d, Q, P, Ts)          # (a) Eq 11-12
+    xp, Pp = switch_state(xp, Pp)                                  # (b) Eq 20-21
+    sigma_hat, omega_hat = xp[0:3], xp[3:6]
+    y1, meas_shadow = residual(z[0:3], sigma_hat)                  # (c) Eq 22 + rule
+    y2 = z[3:6] - omega_hat
+    r_att = attitude_noise_variance(sigma_hat, P)
+    r_gyro = P.sensor_gyro_std ** 2
+    # (d) full measurement (Eq 18-19) ...
+    R_full = ca.diag(ca.vertcat(r_att, r_att, r_att, r_gyro, r_gyro, r_gyro))
+    y_full = ca.vertcat(y1, y2)
+    dx_f, P_f, nis_f = _joseph(Pp, ekf.H(), R_full, y_full)
+    # ... and gyro only
+    H_g = ca.horzcat(ca.SX.zeros(3, 3), ca.SX.eye(3))
+    dx_g, P_g, nis_g = _joseph(Pp, H_g, r_gyro * ca.SX.eye(3), y2)
+    have = have_attitude > 0.5
+    x_up = xp + ca.if_else(have, dx_f, dx_g)                      # Eq 13
+    P_up = ca.if_else(have, P_f, P_g)
+    x_next, P_next = switch_state(x_up, P_up)                      # (e) Eq 20-21
+    return {
+        "x_next": x_next, "P_next": P_next, "x_prior": xp, "P_prior": Pp,
+        "residual": ca.vertcat(ca.if_else(have, y1, ca.SX.zeros(3)), y2),
+        "nis": ca.if_else(have, nis_f, nis_g),
+        "meas_shadow": ca.if_else(have, meas_shadow, 0),
+    }
+
+
+def exports() -> list[tuple[str, dict, dict]]:
+    P = symbols()
+    sigma = ca.SX.sym("sigma_true", 3)
+    noise = ca.SX.sym("noise_rotvec", 3)
+    use_shadow = ca.SX.sym("use_shadow")
+    x = ca.SX.sym("x", ekf.NXA)
+    Pc = ca.SX.sym("P", ekf.NXA, ekf.NXA)
+    tau = ca.SX.sym("tau", 3)
+    tau_d = ca.SX.sym("tau_d", 3)
+    z = ca.SX.sym("z", 6)
+    have = ca.SX.sym("have_attitude")
+    Ts = ca.SX.sym("Ts")
+    return [
+        ("sensor_attitude",
+         {"sigma_true": sigma, "noise_rotvec": noise, "use_shadow": use_shadow, "p": P.p},
+         {"sigma_meas": sensor_attitude(sigma, noise, use_shadow, P)}),
+        ("ekf_step",
+         {"x": x, "P": Pc, "tau": tau, "tau_d": tau_d, "z": z, "have_attitude": have,
+          "p": P.p, "Ts": Ts},
+         ekf_step(x, Pc, tau, tau_d, z, have, P, Ts)),
+    ]

@@ -47,6 +47,22 @@ class CFunction:
         self._iw = (ctypes.c_int * max(meta["sz_iw"], 1))()
         self._w = (ctypes.c_double * max(meta["sz_w"], 1))()
 
+    @property
+    def inputs(self) -> list[np.ndarray]:
+        """The flat (column-major) input buffers that :meth:`run` reads."""
+        return self._in
+
+    @property
+    def outputs(self) -> list[np.ndarray]:
+        """The flat (column-major) output buffers that :meth:`run` writes."""
+        return self._out
+
+    def run(self) -> None:
+        """Evaluate on the current :attr:`inputs` into :attr:`outputs` (no copies:
+        for hot loops that fill the buffers themselves)."""
+        if self._fn(self._arg, self._res, self._iw, self._w, 0) != 0:
+            raise RuntimeError(f"{self.meta['symbol']} returned an error")
+
     def __call__(self, *args):
         if len(args) != len(self._in):
             raise TypeError(f"{self.name} takes {len(self._in)} inputs "
@@ -78,14 +94,19 @@ class CLibrary:
         self._lib = ctypes.CDLL(str(self.path))
         self._cache: dict[str, CFunction] = {}
 
-    def function(self, name: str) -> CFunction:
-        if name not in self._cache:
+    def function(self, name: str, private: bool = False) -> CFunction:
+        """The function ``name``; shared per library unless ``private`` (a caller
+        that keeps state in the buffers, see :meth:`CFunction.run`, needs its own)."""
+        if private or name not in self._cache:
             try:
                 meta = self.manifest["functions"][name]
             except KeyError:
                 raise KeyError(f"no generated function {name!r}; known: "
                                f"{', '.join(self.manifest['functions'])}") from None
-            self._cache[name] = CFunction(self._lib, name, meta)
+            f = CFunction(self._lib, name, meta)
+            if private:
+                return f
+            self._cache[name] = f
         return self._cache[name]
 
     @property

@@ -41,6 +41,7 @@ class FmuSpec:
     variables: tuple[Var, ...]
     nz: int = 0
     z_start: tuple[float, ...] = ()
+    z_names: tuple[str, ...] = ()
     default_step: float = 1e-3
     default_stop: float = 10.0
     extra_defines: dict = field(default_factory=dict)
@@ -138,6 +139,7 @@ def quadrotor_fmu() -> FmuSpec:
                         + _output_vars(closed_loop.OUTPUTS) + _param_vars("Quadrotor")),
         nz=closed_loop.NZ,
         z_start=tuple(control.xc0()),
+        z_names=control.STATE_NAMES,
         default_stop=40.0,
     )
 

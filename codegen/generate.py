@@ -188,6 +188,10 @@ def render_config(spec: fmu_specs.FmuSpec, guid: str) -> str:
     L += [f"#define P_{n.upper()} {i}" for i, n in enumerate(params.NAMES)]
     L.append("/* index of each state in x[] */")
     L += [f"#define X_{s.name.upper()} {i}" for i, s in enumerate(plant.STATES)]
+    L.append("#define OUTPUT_NAME_LIST {" + (", ".join(f'"{v.name}"' for v in
+                                                        spec.of_kind("OUTPUT")) or '""') + "}")
+    L.append("#define Z_NAME_LIST {" + (", ".join(f'"{n}"' for n in spec.z_names) or '""')
+             + "}")
     L.append("/* index of each input in u[] */")
     L += [f"#define U_{v.name.upper()} {v.index}" for v in spec.of_kind("INPUT")]
     L.append("#define STATE_NAME_LIST {" + ", ".join(f'"{s.name}"' for s in plant.STATES)

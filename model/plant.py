@@ -93,10 +93,13 @@ def limit_motors(F, P: Symbols):
 
     Each thrust is held in ``[0, r m g / 4]`` independently: a motor can
     neither pull nor give more than its maximum.  With ``use_motor_limits = 0``
-    the thrusts pass unchanged.
+    the thrusts pass unchanged.  A non-finite thrust passes unchanged either
+    way (a plain clip would turn NaN into 0 and hide the fault from the
+    FMU's checks).
     """
     clipped = ca.fmin(ca.fmax(F, 0), max_motor_thrust(P))
-    return ca.if_else(P.use_motor_limits > 0.5, clipped, F)
+    limited = ca.if_else(ca.fabs(F) < ca.inf, clipped, F)
+    return ca.if_else(P.use_motor_limits > 0.5, limited, F)
 
 
 def wrench(F, P: Symbols):

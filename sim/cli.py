@@ -107,6 +107,92 @@ def _cmd_fly(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_robustness(args: argparse.Namespace) -> int:
+    import json
+    from dataclasses import asdict
+    from pathlib import Path
+
+    from sim import output, robustness
+    from model import params as ptable
+    sets = _parse_sets(args.set)
+    for name, value in sets.items():
+        if name not in ptable.BY_NAME:
+            raise UsageError(f"unknown parameter {name!r} (see `mrpquad params`)")
+        try:
+            ptable.BY_NAME[name].check(value)
+        except ValueError as exc:
+            raise UsageError(f"--set: {exc}") from None
+    if args.n < 1:
+        raise UsageError(f"--n = {args.n} violates n >= 1")
+    out = Path(args.out)
+    try:
+        output.check_writable(out)
+    except OSError as exc:
+        raise UsageError(f"cannot write to --out {out}: {exc.strerror or exc}") from None
+
+    def bar(k, n):
+        if sys.stderr.isatty():
+            sys.stderr.write(f"\rrobustness [{'#' * int(30 * k / n):<30}] {k}/{n}")
+            if k == n:
+                sys.stderr.write("\n")
+            sys.stderr.flush()
+
+    outcomes = robustness.study(n=args.n, seed=args.seed, duration=args.duration,
+                                tolerance=args.tolerance, params=sets, workers=args.workers,
+                                progress=bar)
+    summ = robustness.summarize(outcomes)
+    out.mkdir(parents=True, exist_ok=True)
+    data = output._clean({"parameters": sets, "n": args.n, "seed": args.seed,
+                          "duration": args.duration, "tolerance": args.tolerance,
+                          "summary": summ, "outcomes": [asdict(o) for o in outcomes]})
+    (out / "robustness.json").write_text(json.dumps(data, indent=1) + "\n")
+    title = (f"success over the attitude space ({summ['success_rate']:.1%} of {summ['n']}; "
+             + (", ".join(f"{k}={v:g}" for k, v in sets.items()) or "defaults") + ")")
+    robustness.plot(outcomes, out / "success.png", title)
+    print(f"success {summ['success_rate']:.1%} of {summ['n']} starts "
+          f"({summ['failures']} failures), worst height lost {summ['worst_height_lost']:.3g} m "
+          f"({summ['worst_height_lost_success']:.3g} m among successes), worst settling "
+          f"{summ['worst_settling_time']:.3g} s, NaN: {summ['any_nan']}")
+    for o in outcomes:
+        if not o.success:
+            print(f"  fail: sigma0={[round(v, 3) for v in o.sigma0]} "
+                  f"omega0={[round(v, 3) for v in o.omega0]} ({o.label}): {o.reason}")
+    print(f"wrote {out}/robustness.json and {out}/success.png")
+    return 0
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    import time
+
+    from sim import flight, scenarios
+    sc = scenarios.get(args.scenario)
+    if args.repeat < 1:
+        raise UsageError(f"--repeat = {args.repeat} violates repeat >= 1")
+    t0 = time.perf_counter()
+    from codegen import ensure_built
+    ensure_built()
+    flight.fly(sc, duration=0.01)  # warm-up: load the FMU and the generated library
+    startup = time.perf_counter() - t0
+    rows = []
+    for _ in range(args.repeat):
+        log = flight.fly(sc, duration=args.duration, rate=args.rate)
+        rows.append(log.wall)
+    best = min(rows, key=lambda w: w["total"])
+    n = int(round(args.duration * args.rate))
+    print(f"mrpquad bench: scenario {sc.name}, {args.duration:g} s at {args.rate:g} Hz "
+          f"({n} steps) with the MRP-EKF in the loop, best of {args.repeat}")
+    print(f"  start-up (build check, FMU load, warm-up): {startup:.2f} s (excluded)")
+    print(f"  wall time {best['total']:.3f} s, real-time factor "
+          f"{args.duration / best['total']:.0f}x")
+    for part in ("fmu", "ekf", "sensors", "logging"):
+        print(f"  {part:<8} {best[part]:7.3f} s  {1e6 * best[part] / n:6.2f} us/step  "
+              f"{100 * best[part] / best['total']:5.1f} %")
+    other = best["total"] - sum(best[p] for p in ("fmu", "ekf", "sensors", "logging"))
+    print(f"  {'loop':<8} {other:7.3f} s  {1e6 * other / n:6.2f} us/step  "
+          f"{100 * other / best['total']:5.1f} %  (Python loop overhead)")
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     from codegen import cli as codegen_cli
     from sim import scenarios
@@ -148,6 +234,35 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--no-compare", dest="compare", action="store_false",
                    help="do not also fly the flight without recovery for Figs 6 and 10")
     f.set_defaults(func=_cmd_fly)
+    r = sub.add_parser(
+        "robustness", help="hover from many attitudes over SO(3) and spins; success rate",
+        description="Hover at [0, 0, 10] m from N attitudes drawn uniformly over SO(3) (plus "
+                    "exactly inverted starts) with spins up to 2 pi rad/s, true attitude fed "
+                    "back; report the share that ends upright and near the setpoint.")
+    r.add_argument("--n", type=int, default=500, help="number of starts (default: 500)")
+    r.add_argument("--seed", type=int, default=0, metavar="N", help="sampling seed")
+    r.add_argument("--duration", type=float, default=15.0, metavar="S",
+                   help="flight time per start, s (default: 15)")
+    r.add_argument("--tolerance", type=float, default=0.05, metavar="M",
+                   help="position error at the end that counts as success, m (default: 0.05)")
+    r.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="override a parameter (repeatable)")
+    r.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    r.add_argument("--out", default="runs/robustness", metavar="DIR",
+                   help="output folder (default: runs/robustness)")
+    r.set_defaults(func=_cmd_robustness)
+    bn = sub.add_parser("bench", help="wall time and real-time factor of a flight with the EKF",
+                        description="Fly a scenario with the MRP-EKF in the loop and print "
+                                    "the wall time, the real-time factor (start-up excluded) "
+                                    "and where the time goes.")
+    bn.add_argument("--scenario", default="paper", choices=list(scenarios.SCENARIOS),
+                    metavar="NAME", help="scenario (default: paper)")
+    bn.add_argument("--duration", type=float, default=40.0, metavar="S",
+                    help="flight time, s (default: 40)")
+    bn.add_argument("--rate", type=float, default=1000.0, metavar="HZ",
+                    help="rate, Hz (default: 1000)")
+    bn.add_argument("--repeat", type=int, default=3, help="runs; the best is shown (default: 3)")
+    bn.set_defaults(func=_cmd_bench)
     return ap
 
 

@@ -219,22 +219,60 @@ class MrpEkf:
         self.values = dict(values or {})
         self.p = np.array(params.vector(values), dtype=float)
         lib = lib or CLibrary()
-        self._step_c = lib.function("ekf_step")
+        self._step_c = lib.function("ekf_step", private=True)  # state lives in its buffers
         self._jac = lib.function("ekf_jacobian")
         self._P0 = default_P0(values)
         self._z = np.zeros(6)
-        self._have = np.zeros(1)
-        self._Ts = np.zeros(1)
+        # the C backend works in place on the generated function's buffers
+        (self._bx, self._bP, self._btau, self._btaud, self._bz, self._bhave, bp,
+         self._bTs) = self._step_c.inputs
+        bp[:] = self.p
         self.x = np.zeros(NX)
         self.P = self._P0.copy()
         self._clear_diagnostics()
 
+    @property
+    def x(self) -> np.ndarray:
+        """The estimate ``[sigma, omega]``."""
+        return self._bx.copy()
+
+    @x.setter
+    def x(self, value) -> None:
+        self._bx[:] = value
+
+    @property
+    def P(self) -> np.ndarray:
+        """The covariance (6 x 6)."""
+        return self._bP.reshape(NX, NX, order="F").copy()
+
+    @P.setter
+    def P(self, value) -> None:
+        self._bP[:] = np.asarray(value, dtype=float).reshape(-1, order="F")
+
     def _clear_diagnostics(self) -> None:
-        self.x_prior = np.full(NX, np.nan)
-        self.P_prior = np.full((NX, NX), np.nan)
-        self.residual = np.full(NX, np.nan)
-        self.nis = math.nan
-        self.meas_shadow = False
+        self._diag = None
+
+    # diagnostics of the last sample (read from the buffers on access)
+    @property
+    def x_prior(self) -> np.ndarray:
+        return self._diag[0].copy() if self._diag else np.full(NX, np.nan)
+
+    @property
+    def P_prior(self) -> np.ndarray:
+        return (self._diag[1].reshape(NX, NX, order="F").copy() if self._diag
+                else np.full((NX, NX), np.nan))
+
+    @property
+    def residual(self) -> np.ndarray:
+        return self._diag[2].copy() if self._diag else np.full(NX, np.nan)
+
+    @property
+    def nis(self) -> float:
+        return float(self._diag[3][0]) if self._diag else math.nan
+
+    @property
+    def meas_shadow(self) -> bool:
+        return bool(self._diag[4][0] > 0.5) if self._diag else False
 
     def reset(self, x0, P0=None) -> np.ndarray:
         """Start from ``x0 = [sigma, omega]`` (e.g. the first measurement) with
@@ -259,7 +297,7 @@ class MrpEkf:
     @property
     def std(self) -> np.ndarray:
         """Square roots of the diagonal of ``P``."""
-        return np.sqrt(np.diag(self.P))
+        return np.sqrt(self._bP[::NX + 1])
 
     def step(self, tau, tau_d, z, have_attitude, Ts) -> np.ndarray:
         """Propagate over ``Ts`` with the torque ``tau`` and the torque disturbance
@@ -269,28 +307,42 @@ class MrpEkf:
         if not (Ts > 0 and math.isfinite(Ts)):
             raise ValueError(f"Ts = {Ts} violates Ts > 0")
         have = bool(have_attitude)
+        if self.backend == "c":
+            zb = self._bz
+            zb[:] = z
+            if not have:
+                zb[0:3] = 0.0
+            self._btau[:] = tau
+            self._btaud[:] = tau_d
+            self._bhave[0] = 1.0 if have else 0.0
+            self._bTs[0] = Ts
+            x_before = self._bx.copy()
+            self._step_c.run()
+            xn, Pn, xp, Pp, y, nis, sh = self._step_c.outputs
+            if not math.isfinite(float(xn.sum()) + float(Pn.sum())):  # any NaN/inf
+                raise FloatingPointError(
+                    f"MRP-EKF step gave a non-finite estimate (inputs: tau={np.asarray(tau)}, "
+                    f"tau_d={np.asarray(tau_d)}, z={np.asarray(z)}, have_attitude={have}, "
+                    f"Ts={Ts}); the state before it was x={x_before}")
+            self._bx[:] = xn
+            self._bP[:] = Pn
+            self._diag = (xp, Pp, y, nis, sh)
+            return xn.copy()
         zb = self._z
         zb[:] = z
         if not have:
             zb[0:3] = 0.0
-        if self.backend == "c":
-            self._have[0] = 1.0 if have else 0.0
-            self._Ts[0] = Ts
-            xn, Pn, xp, Pp, y, nis, sh = self._step_c(self.x, self.P, tau, tau_d, zb,
-                                                      self._have, self.p, self._Ts)
-            nis, sh = float(nis[0]), bool(sh[0] > 0.5)
-        else:
-            r = reference_step(self.x, self.P, tau, tau_d, zb, 1.0 if have else 0.0,
-                               self.p, Ts, self._jac, self.use_rule)
-            xn, Pn, xp, Pp, y = r["x_next"], r["P_next"], r["x_prior"], r["P_prior"], \
-                r["residual"]
-            nis, sh = r["nis"], bool(r["meas_shadow"])
+        r = reference_step(self.x, self.P, tau, tau_d, zb, 1.0 if have else 0.0,
+                           self.p, Ts, self._jac, self.use_rule)
+        xn, Pn, xp, Pp, y = r["x_next"], r["P_next"], r["x_prior"], r["P_prior"], \
+            r["residual"]
+        nis, sh = r["nis"], bool(r["meas_shadow"])
         if not math.isfinite(float(xn.sum()) + float(Pn.sum())):  # any NaN/inf
             raise FloatingPointError(
                 f"MRP-EKF step gave a non-finite estimate (inputs: tau={np.asarray(tau)}, "
                 f"tau_d={np.asarray(tau_d)}, z={np.asarray(z)}, have_attitude={have}, "
                 f"Ts={Ts}); the state before it was x={self.x}")
         self.x, self.P = xn, Pn
-        self.x_prior, self.P_prior, self.residual = xp, Pp, y
-        self.nis, self.meas_shadow = nis, sh
+        self._diag = (xp.reshape(-1, order="F"), Pp.reshape(-1, order="F"), y,
+                      np.array([nis]), np.array([1.0 if sh else 0.0]))
         return xn.copy()

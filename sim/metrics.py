@@ -63,8 +63,9 @@ def compute(log) -> dict:
     p = np.column_stack([c("p_x"), c("p_y"), c("p_z")])
     p_d = np.column_stack([c("p_d_x"), c("p_d_y"), c("p_d_z")])
     err = np.linalg.norm(p - p_d, axis=1)
-    phi = c("phi")[1:]  # row 0 has no controller sample yet
-    t1 = t[1:]
+    # outputs of row k+1 describe the controller sample at t_k (row 0 has none)
+    phi = c("phi")[1:]
+    t1 = t[:-1]
     rec = c("recovery")[1:]
     z = p[:, 2]
     F = np.column_stack([c(f"F_{i}") for i in "1234"])[1:]

@@ -176,3 +176,64 @@ def plant_fmu(tmp_path_factory) -> PlantFMU:
     unzipdir = tmp_path_factory.mktemp("plant_fmu")
     extract(str(path), str(unzipdir))
     return load_plant(path, unzipdir)
+
+
+# ------------------------------------------------------- Quadrotor FMU helpers
+# The closed-loop FMU (Co-Simulation only) through the same FmuRun/PlantFMU
+# machinery: only the model identifier and the list of states differ.
+QUADROTOR_ID = "Quadrotor"
+
+
+@dataclass
+class QuadrotorFMU(PlantFMU):
+    """build/Quadrotor.fmu, extracted once, with name lookups.
+
+    ``states`` are the plant states (outputs with ``initial="exact"``: no
+    derivatives in a CS-only FMU), ``outputs`` every output, in model order."""
+
+    identifier: str = QUADROTOR_ID
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        mv = self.md.modelVariables
+        self.states = [v.name for v in mv if v.causality == "output" and v.initial == "exact"]
+        self.outputs = [v.name for v in mv if v.causality == "output"]
+        self.parameters = [v.name for v in mv if v.causality == "parameter"]
+
+    def open(self, kind: str = "CS", name: str = "inst", *, start_time: float = 0.0,
+             initialize: bool = True, logging_on: bool = False, unzipdir=None,
+             **values) -> FmuRun:
+        """As :meth:`PlantFMU.open`, Co-Simulation only."""
+        from fmpy.fmi2 import FMU2Slave
+        if kind != "CS":
+            raise ValueError(f"{self.identifier} is Co-Simulation only, not {kind!r}")
+        fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=str(unzipdir or self.unzipdir),
+                        modelIdentifier=self.identifier, instanceName=name)
+        cb, messages = make_logger()
+        fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+        run = FmuRun(fmu, self, messages, cb, t0=start_time)
+        run.set(**values)
+        if initialize:
+            fmu.setupExperiment(startTime=start_time)
+            fmu.enterInitializationMode()
+            fmu.exitInitializationMode()
+        return run
+
+
+def load_quadrotor(path, unzipdir) -> QuadrotorFMU:
+    """:class:`QuadrotorFMU` for an FMU already extracted to ``unzipdir``."""
+    from fmpy import read_model_description
+    return QuadrotorFMU(Path(path), read_model_description(str(path)), Path(unzipdir))
+
+
+@pytest.fixture(scope="session")
+def quadrotor_fmu(tmp_path_factory) -> QuadrotorFMU:
+    """build/Quadrotor.fmu (built from generated/ when missing or older), its
+    model description and a once-per-session extraction."""
+    import codegen
+    from fmpy import extract
+    codegen.ensure_built()
+    path = codegen.BUILD / f"{QUADROTOR_ID}.fmu"
+    unzipdir = tmp_path_factory.mktemp("quadrotor_fmu")
+    extract(str(path), str(unzipdir))
+    return load_quadrotor(path, unzipdir)

@@ -22,17 +22,15 @@
 #define N_PLANT_U 10 /* F_1..F_4, d_x..d_z, tau_d_1..3 */
 
 static const char *const STATE_NAMES[MODEL_NX] = STATE_NAME_LIST;
+static const char *const OUTPUT_NAMES[MODEL_NY] = OUTPUT_NAME_LIST;
+static const char *const Z_NAMES[MODEL_NZ] = Z_NAME_LIST;
 
 static int nonfinite(Instance *inst, const char *what, double t, const double *v, int n,
-                     const char *const *names, const char *prefix) {
+                     const char *const *names) {
     int bad = fmu_first_nonfinite(v, n);
     if (bad < 0) return 0;
-    if (names)
-        fmu_log(inst, fmi2Error, "logStatusError", "%s: %s = %g is not finite at t = %g", what,
-                names[bad], v[bad], t);
-    else
-        fmu_log(inst, fmi2Error, "logStatusError", "%s: %s[%d] = %g is not finite at t = %g",
-                what, prefix, bad, v[bad], t);
+    fmu_log(inst, fmi2Error, "logStatusError", "%s: %s = %g is not finite at t = %g", what,
+            names[bad], v[bad], t);
     return 1;
 }
 
@@ -41,7 +39,7 @@ void model_set_defaults(Instance *inst) { (void)inst; }
 int model_initialize(Instance *inst) {
     const double margin = inst->p[P_G] - inst->p[P_LAMBDA_1] - inst->p[P_LAMBDA_2];
     if (nonfinite(inst, "fmi2ExitInitializationMode", inst->time, inst->x, MODEL_NX,
-                  STATE_NAMES, NULL))
+                  STATE_NAMES))
         return 1;
     if (!(margin > 0))
         fmu_log(inst, fmi2Warning, "logStatusWarning",
@@ -79,8 +77,8 @@ int model_do_step(Instance *inst, double t, double h) {
         int iw[MRPQUAD_CONTROL_SAMPLE_SZ_IW + 1];
         double w[MRPQUAD_CONTROL_SAMPLE_SZ_W + 1];
         if (mrpquad_control_sample(arg, res, iw, w, 0) != 0) return 1;
-        if (nonfinite(inst, "fmi2DoStep (controller)", t, y, MODEL_NY, NULL, "output") ||
-            nonfinite(inst, "fmi2DoStep (controller)", t, zn, MODEL_NZ, NULL, "state z"))
+        if (nonfinite(inst, "fmi2DoStep (controller)", t, y, MODEL_NY, OUTPUT_NAMES) ||
+            nonfinite(inst, "fmi2DoStep (controller)", t, zn, MODEL_NZ, Z_NAMES))
             return 1;
     }
     /* 2. plant with the thrusts held; disturbances d_x..tau_d_3 are contiguous */
@@ -93,8 +91,7 @@ int model_do_step(Instance *inst, double t, double h) {
         double w[MRPQUAD_PLANT_STEP_SZ_W + 1];
         for (j = 0; j < n; j++) {
             if (mrpquad_plant_step(arg, res, iw, w, 0) != 0) return 1;
-            if (nonfinite(inst, "fmi2DoStep", t + (j + 1) * hs, xn, MODEL_NX,
-                          STATE_NAMES, NULL))
+            if (nonfinite(inst, "fmi2DoStep", t + (j + 1) * hs, xn, MODEL_NX, STATE_NAMES))
                 return 1;
             memcpy(inst->x, xn, sizeof xn);
         }

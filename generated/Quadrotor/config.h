@@ -2,7 +2,7 @@
 #ifndef MRPQUAD_CONFIG_H
 #define MRPQUAD_CONFIG_H
 #define MODEL_IDENTIFIER "Quadrotor"
-#define MODEL_GUID "{17a9d192-60bc-52b6-b87c-485e9688536d}"
+#define MODEL_GUID "{af370958-f679-567d-b722-b48b0d008f6b}"
 #define MODEL_HAS_ME 0
 #define MODEL_NX 12
 #define MODEL_NU 21
@@ -59,6 +59,8 @@
 #define X_OMEGA_1 9
 #define X_OMEGA_2 10
 #define X_OMEGA_3 11
+#define OUTPUT_NAME_LIST {"F_1", "F_2", "F_3", "F_4", "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z", "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery"}
+#define Z_NAME_LIST {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "recovery_latch", "initialised"}
 /* index of each input in u[] */
 #define U_P_D_X 0
 #define U_P_D_Y 1

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Quadrotor"
-  guid="{17a9d192-60bc-52b6-b87c-485e9688536d}"
+  guid="{af370958-f679-567d-b722-b48b0d008f6b}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); controller sampled once per communication step, plant by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"

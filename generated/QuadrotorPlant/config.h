@@ -2,7 +2,7 @@
 #ifndef MRPQUAD_CONFIG_H
 #define MRPQUAD_CONFIG_H
 #define MODEL_IDENTIFIER "QuadrotorPlant"
-#define MODEL_GUID "{925887e2-b3f3-5a59-910d-bcd96137cbfd}"
+#define MODEL_GUID "{32909ff7-5626-5b00-aa45-67bf33d4cb73}"
 #define MODEL_HAS_ME 1
 #define MODEL_NX 12
 #define MODEL_NU 10
@@ -59,6 +59,8 @@
 #define X_OMEGA_1 9
 #define X_OMEGA_2 10
 #define X_OMEGA_3 11
+#define OUTPUT_NAME_LIST {""}
+#define Z_NAME_LIST {""}
 /* index of each input in u[] */
 #define U_F_1 0
 #define U_F_2 1

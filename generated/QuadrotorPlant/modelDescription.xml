@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="QuadrotorPlant"
-  guid="{925887e2-b3f3-5a59-910d-bcd96137cbfd}"
+  guid="{32909ff7-5626-5b00-aa45-67bf33d4cb73}"
   description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"

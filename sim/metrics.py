@@ -5,7 +5,8 @@ Definitions (all from the logged communication points):
 * ``height_lost``: start height minus the lowest height reached before the
   end of the transient, m (the paper's "advancement of around 50 cm in -z");
 * ``time_to_cone``: first time the tilt ``phi`` (Eq 65) is below
-  ``cone_angle``, s; ``time_upright``: first time it is below 5 deg, s;
+  ``cone_angle``, s; ``time_upright``: first time it is below 5 deg with the
+  body rate below 1 rad/s (upright, not swinging through upright), s;
 * ``recovery_end``: first time the recovery of Section VI is off after having
   been on (NaN if it never ran);
 * ``tracking_rms``/``tracking_max``: position error norm after the transient;
@@ -25,6 +26,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 UPRIGHT_DEG = 5.0
+UPRIGHT_RATE = 1.0  # rad/s
 
 
 def attitude_error_deg(sigma_a: np.ndarray, sigma_b: np.ndarray) -> np.ndarray:
@@ -83,7 +85,9 @@ def compute(log) -> dict:
     meas_err = attitude_error_deg(sig_meas, sig)
 
     rec_on = rec > 0.5
-    upright = _first(t1, phi < UPRIGHT_DEG)
+    omega = np.column_stack([c(f"omega_{i}") for i in "123"])[:-1]  # state at t_k
+    upright = _first(t1, (phi < UPRIGHT_DEG)
+                     & (np.linalg.norm(omega, axis=1) < UPRIGHT_RATE))
     return {
         "height_lost": float(z[0] - np.min(z[t <= transient])),
         "time_to_cone": _first(t1, phi < v["cone_angle"]),

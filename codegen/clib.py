@@ -57,6 +57,20 @@ class CFunction:
         """The flat (column-major) output buffers that :meth:`run` writes."""
         return self._out
 
+    def bind(self, kind: str, index: int, array: np.ndarray) -> None:
+        """Point input (``kind="in"``) or output (``"out"``) ``index`` at ``array``,
+        a contiguous float64 array of the right size (e.g. a slice of an FMU
+        port's buffer), so that :meth:`run` reads or writes it in place.  The
+        caller keeps ``array`` alive and must not let an output alias an input."""
+        bufs, shapes, ptrs = ((self._in, self.in_shapes, self._arg) if kind == "in"
+                              else (self._out, self.out_shapes, self._res))
+        size = int(np.prod(shapes[index]))
+        if array.dtype != np.float64 or array.size != size or not array.flags.c_contiguous:
+            raise ValueError(f"{self.name}: {kind}put {index} needs a contiguous float64 "
+                             f"array of {size} entries")
+        bufs[index] = array
+        ptrs[index] = array.ctypes.data_as(_dptr)
+
     def run(self) -> None:
         """Evaluate on the current :attr:`inputs` into :attr:`outputs` (no copies:
         for hot loops that fill the buffers themselves)."""

@@ -230,13 +230,16 @@ def rate_error(omega, R_e, omega_c):
     return omega - R_e @ omega_c
 
 
-def pid_state(int_sigma_e, delta_omega, delta_omega_0, P: Symbols):
+def pid_state(int_sigma_e, delta_omega, delta_omega_0, P: Symbols, K_r=None):
     """``z = K_r int(sigma_e) + J (delta_omega(t) - delta_omega(0))`` (Eq 57 corrected), N m s.
 
     The integral of ``K_r sigma_e + J d(delta_omega)/dt``; the printed
-    ``delta_omega_{t-1}`` is ``delta_omega(0)`` (NOTES.md).
+    ``delta_omega_{t-1}`` is ``delta_omega(0)`` (NOTES.md).  ``K_r`` defaults
+    to the table's ``K_r`` (the paper's); the limits-aware variant passes its
+    retuned gain (``model/variant.py``).
     """
-    return P.K_r * int_sigma_e + inertia(P) @ (delta_omega - delta_omega_0)
+    K_r = P.K_r if K_r is None else K_r
+    return K_r * int_sigma_e + inertia(P) @ (delta_omega - delta_omega_0)
 
 
 def feedforward(omega, R_e, omega_c, omega_c_dot, P: Symbols):
@@ -256,7 +259,8 @@ def feedforward(omega, R_e, omega_c, omega_c_dot, P: Symbols):
     return ca.if_else(P.use_exact_feedforward > 0.5, exact, printed)
 
 
-def inner_loop_torque(sigma_e, delta_omega, z, omega, ff, tau_d_hat, P: Symbols):
+def inner_loop_torque(sigma_e, delta_omega, z, omega, ff, tau_d_hat, P: Symbols, K_r=None,
+                      Q=None):
     """Nonlinear PID torque (Eq 63), N m.
 
     ``tau = -K_r sigma_e - Q (delta_omega + K_I z) + omega x J omega + ff - tau_d_hat``.
@@ -280,9 +284,16 @@ def inner_loop_torque(sigma_e, delta_omega, z, omega, ff, tau_d_hat, P: Symbols)
         Estimated torque disturbance (Eq 32), N m.
     P : Symbols
         Uses ``K_r``, ``Q_r``, ``K_I``, ``J_1..J_3``.
+    K_r, Q : SX, optional
+        Gains in place of the table's ``K_r`` (scalar) and ``Q_r``: the
+        limits-aware variant's retuned ``K_r`` and diagonal ``Q`` (a 3-vector,
+        applied per body axis; Eq 61 holds for any symmetric positive definite
+        Q).  Omitted: the paper's ``K_r I`` and ``Q_r I``.
     """
     J = inertia(P)
-    return (-P.K_r * sigma_e - P.Q_r * (delta_omega + P.K_I * z)
+    K_r = P.K_r if K_r is None else K_r
+    Q = P.Q_r if Q is None else Q
+    return (-K_r * sigma_e - Q * (delta_omega + P.K_I * z)
             + ca.cross(omega, J @ omega) + ff - tau_d_hat)
 
 
@@ -298,13 +309,16 @@ class InnerLoop:
 
 
 def inner_loop(sigma, omega, sigma_c, omega_c, omega_c_dot, int_sigma_e, delta_omega_0,
-               tau_d_hat, P: Symbols) -> InnerLoop:
-    """The inner loop of Section V-C from measurements and command (Eq 53-63)."""
+               tau_d_hat, P: Symbols, K_r=None, Q=None) -> InnerLoop:
+    """The inner loop of Section V-C from measurements and command (Eq 53-63).
+
+    ``K_r``, ``Q``: optional gains in place of the table's (see
+    :func:`inner_loop_torque`)."""
     sigma_e, R_e = attitude_error(sigma, sigma_c)
     d_omega = rate_error(omega, R_e, omega_c)
-    z = pid_state(int_sigma_e, d_omega, delta_omega_0, P)
+    z = pid_state(int_sigma_e, d_omega, delta_omega_0, P, K_r)
     ff = feedforward(omega, R_e, omega_c, omega_c_dot, P)
-    tau = inner_loop_torque(sigma_e, d_omega, z, omega, ff, tau_d_hat, P)
+    tau = inner_loop_torque(sigma_e, d_omega, z, omega, ff, tau_d_hat, P, K_r, Q)
     return InnerLoop(tau, sigma_e, R_e, d_omega, z)
 
 
@@ -493,7 +507,13 @@ def step(xc, x, est, ref, P: Symbols, h):
     nominal law has not begun: ``int_sigma_e = 0`` and ``delta_omega_0 =
     delta_omega`` now (Eq 57: z starts at 0 when the nominal law takes over);
     (7) inner loop (Eq 53-63); (8) recovery (Eq 65-67) replaces the mixer output
-    while active; (9) mixer inverse and motor limits; (10) the controller
+    while active; (9) mixer inverse and motor limits; with ``controller_variant
+    = 1`` steps (7)-(9) are those of :mod:`model.variant` instead: the inner
+    loop with the retuned gains, the flip-and-brake recovery (latched from the
+    first step while ``phi > cone_angle`` until the hand-over conditions hold)
+    and the priority allocation; both are evaluated and selected by
+    ``ca.if_else``, so with ``controller_variant = 0`` the result is the
+    paper's, bit for bit, and no new controller state is needed; (10) the controller
     states ``[z_d, z_tau, sigma_c, sigma_c_dot, int_sigma_e]`` are integrated
     over h by ONE classical RK4 step with the sampled measurements, sigma_d
     (filter input) and the applied wrench held; (11) shadow switch of sigma_c
@@ -538,8 +558,25 @@ def step(xc, x, est, ref, P: Symbols, h):
                        tau_d_hat, P)
 
     phi = tilt_deg(sigma)
-    active = recovery_active(latch, phi, P)
-    F = ca.if_else(active, recovery_thrusts(sigma, phi, P), allocate(f_B, inner.tau, P))
+    active_paper = recovery_active(latch, phi, P)
+    F_paper = ca.if_else(active_paper, recovery_thrusts(sigma, phi, P),
+                         allocate(f_B, inner.tau, P))
+
+    # the limits-aware variant (controller_variant = 1, model/variant.py; imported
+    # here because model.variant builds on this module)
+    from . import variant
+    K_r_v, Q_v = variant.retuned_gains(P)
+    inner_v = inner_loop(sigma, omega, s_c, omega_c, omega_c_dot, int_e, d_omega_0,
+                         tau_d_hat, P, K_r=K_r_v, Q=Q_v)
+    f_flip, tau_flip, _, _ = variant.flip_command(sigma, omega, v[2], P)
+    ready = variant.handover_ready(sigma, omega, v[2], P)
+    active_v = variant.recovery_active(latch, xc[_INIT], phi, ready, P)
+    F_v = variant.allocate_priority(ca.if_else(active_v, f_flip, f_B),
+                                    ca.if_else(active_v, tau_flip, inner_v.tau), P)
+
+    use_v = P.controller_variant > 0.5
+    active = ca.if_else(use_v, active_v, active_paper)
+    F = ca.if_else(use_v, F_v, F_paper)
     F_cmd = plant.limit_motors(F, P)
     f_B_app, tau_app = plant.wrench(F_cmd, P)
 

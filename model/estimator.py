@@ -160,6 +160,19 @@ def ekf_step(x, P_cov, tau, tau_d, z, have_attitude, P: Symbols, Ts):
     }
 
 
+def estimator_sample(x, P_cov, tau, tau_d, sigma_true, omega_true, noise, have_attitude,
+                     P: Symbols, Ts):
+    """Sensors and EKF of one sample: ``z`` from the true state and the noise
+    ``[gyro (3), attitude rotation vector (3), use_shadow (1)]``
+    (:func:`sensor_attitude`, gyro additive), then :func:`ekf_step` with it.
+    Returns ``(x_next, P_next, z)``; ``z[0:3]`` is computed whether or not an
+    attitude solution is due, and used only when ``have_attitude = 1``."""
+    sigma_meas = sensor_attitude(sigma_true, noise[3:6], noise[6], P)
+    z = ca.vertcat(sigma_meas, omega_true + noise[0:3])
+    out = ekf_step(x, P_cov, tau, tau_d, z, have_attitude, P, Ts)
+    return out["x_next"], out["P_next"], z
+
+
 def exports() -> list[tuple[str, dict, dict]]:
     P = symbols()
     sigma = ca.SX.sym("sigma_true", 3)
@@ -172,6 +185,8 @@ def exports() -> list[tuple[str, dict, dict]]:
     z = ca.SX.sym("z", 6)
     have = ca.SX.sym("have_attitude")
     Ts = ca.SX.sym("Ts")
+    omega = ca.SX.sym("omega_true", 3)
+    noise7 = ca.SX.sym("noise", 7)
     return [
         ("sensor_attitude",
          {"sigma_true": sigma, "noise_rotvec": noise, "use_shadow": use_shadow, "p": P.p},
@@ -180,4 +195,9 @@ def exports() -> list[tuple[str, dict, dict]]:
          {"x": x, "P": Pc, "tau": tau, "tau_d": tau_d, "z": z, "have_attitude": have,
           "p": P.p, "Ts": Ts},
          ekf_step(x, Pc, tau, tau_d, z, have, P, Ts)),
+        ("estimator_sample",
+         {"x": x, "P": Pc, "tau": tau, "tau_d": tau_d, "sigma_true": sigma,
+          "omega_true": omega, "noise": noise7, "have_attitude": have, "p": P.p, "Ts": Ts},
+         dict(zip(("x_next", "P_next", "z"),
+                  estimator_sample(x, Pc, tau, tau_d, sigma, omega, noise7, have, P, Ts)))),
     ]

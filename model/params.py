@@ -233,6 +233,105 @@ PARAMS: tuple[Param, ...] = (
           "initial standard deviation of each body-rate component of the estimate (P0)",
           "estimator", "project choice (model/params.py): twice the gyro noise",
           fmus=(), **_POS),
+    # --- the limits-aware variant (issue 5, model/variant.py), Quadrotor FMU only ----
+    Param("controller_variant", 0, "1",
+          "0: the paper's laws as printed; 1: the limits-aware variant (priority "
+          "allocation, flip-and-brake recovery, retuned attitude gains; model/variant.py)",
+          "controller", "project choice (issue 5)", fmus=("Quadrotor",), **_SWITCH),
+    # Retuned attitude loop.  Linearised about sigma_e = 0 (sigma_e ~ angle/4,
+    # sigma_e_dot = delta_omega/4) Eq 63 gives per body axis i
+    # J_i angle'' + Q_i angle' + K_r/4 angle = 0: natural frequency sqrt(K_r/(4 J_i)),
+    # damping Q_i / (2 sqrt(K_r J_i / 4)).  The paper's K_r = 5, Q = 2 give 12-17 rad/s
+    # with damping 9.5-14, i.e. a slow pole at ~K_r / (4 Q) = 0.63 1/s on every axis
+    # (a 1.6 s time constant of the attitude error).  The variant takes
+    # K_r = 4 att_bandwidth^2 max(J_1, J_2) (the slower tilt axis gets exactly the
+    # bandwidth, roll 1.08 times it, yaw 0.75 times it) and Q_i = att_damping
+    # sqrt(K_r J_i) (every axis exactly att_damping).  20 rad/s: twice the command
+    # filter (omega_n = 10 rad/s) and 3.5 times the outer loop's fast pole (5.7 rad/s),
+    # 50 samples per period at 1 kHz; a 0.1 rad error then asks 4 J w^2 0.1/4 ~ 0.2 N m,
+    # a seventh of the 1.4 N m the motors give, so the loop is linear in normal flight.
+    Param("att_bandwidth", 20.0, "rad/s",
+          "variant: natural frequency of the linearised attitude loop on the slower tilt "
+          "axis; K_r = 4 att_bandwidth^2 max(J_1, J_2)",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), **_POS),
+    Param("att_damping", 0.9, "1",
+          "variant: damping ratio of the linearised attitude loop on every axis; "
+          "Q_i = att_damping sqrt(K_r J_i)",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), **_POS),
+    # Flip-and-brake recovery.  The tilt rate is steered onto the braking curve
+    # omega_des = min(flip_tilt_gain theta, sqrt(2 flip_braking alpha_max theta)),
+    # alpha_max the largest angular acceleration the motor box gives about the tilt
+    # axis (288 rad/s2 about y, 339 about x); flip_braking < 1 keeps a margin for the
+    # gyroscopic torque and for damping the rate across the axis.  The rate loop
+    # (flip_rate_gain) is 4 times the tilt gain (critically damped cascade, poles at
+    # -80 1/s; 0.16 per sample at 1 kHz).  The tilt gain sets where the curve turns
+    # linear: theta = 2 flip_braking alpha_max / flip_tilt_gain^2 = 14 deg about y.
+    # flip_braking 0.7, measured (h = 1 ms, true attitude): from the paper's start
+    # 0.330 / 0.331 / 0.335 / 0.341 / 0.352 / 0.368 m lost and upright at 0.222 /
+    # 0.211 / 0.198 / 0.190 / 0.189 / 0.250 s for 0.5 / 0.6 / 0.7 / 0.8 / 0.9 / 1.0;
+    # worst loss over the 500 SO(3) starts of sim/robustness.py 0.510 / 0.457 / 0.454
+    # / 0.458 / 0.477 m for 0.5 / 0.6 / 0.7 / 0.8 / 1.0 (a smaller share brakes
+    # earlier and spends less time at full torque, whose thrust points down while
+    # inverted, but turns slower; a larger one leaves no margin for the gyroscopic
+    # torque of a yaw-spinning flip).  The two gains hardly matter: 0.75 / 1.25 times
+    # both give 0.336 / 0.334 m from the paper's start.
+    Param("flip_braking", 0.7, "1",
+          "variant: share of the largest angular acceleration used by the square-root "
+          "braking curve of the flip",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), lower=0.0, upper=1.0, lower_open=True),
+    Param("flip_tilt_gain", 40.0, "1/s",
+          "variant: slope of the flip's desired tilt rate near upright (linear part of "
+          "the braking curve)",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), **_POS),
+    Param("flip_rate_gain", 160.0, "1/s",
+          "variant: gain of the flip's rate loop, angular acceleration per rate error",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), **_POS),
+    # While inverted the tilt axis is taken from the up direction predicted
+    # flip_lead_time ahead (weighted by max(0, -cos tilt)), so that a spinning inverted
+    # vehicle keeps turning the way it spins even when its attitude estimate is noisy:
+    # at 2 pi rad/s the prediction moves 0.63 rad, far more than the EKF's attitude
+    # error (~0.1 deg), and a vehicle spinning away from upright goes over the top
+    # only within ~36 deg of inverted.  Measured: from the paper's start 0.338 m lost
+    # without look-ahead, 0.335 m with 0.05-0.2 s; over the 500 SO(3) starts the
+    # worst loss is 0.454-0.457 m for 0 / 0.05 / 0.1 / 0.2 s and the 99th percentile
+    # 0.366 m with 0.1 s, 0.409 m with the others: 0.1 s.
+    Param("flip_lead_time", 0.1, "s",
+          "variant: look-ahead of the up direction (body frame) for the choice of the "
+          "flip's tilt axis while inverted",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), lower=0.0, upper=1.0),
+    # Thrust of the flip: max(0, cos tilt) min(r m g, m max(0, g - flip_thrust_gain v_z)):
+    # none requested while the thrust would point down, the full r m g from a fall of
+    # (r - 1) g / 50 = 0.55 m/s, the weight when not falling.  From the paper's start
+    # 0.355 / 0.337 / 0.335 / 0.334 / 0.333 m are lost with 20 / 40 / 50 / 60 / 100 1/s.
+    Param("flip_thrust_gain", 50.0, "1/s",
+          "variant: vertical-speed gain of the flip's thrust request",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), lower=0.0),
+    # Hand-over to the nominal law: upright within 5 deg (the target's 'upright'),
+    # roll/pitch rate below 1 rad/s (the nominal loop's rate term is then ~0.2 N m), fall
+    # slower than 0.2 m/s (the bounded outer loop, at most lambda_1 + lambda_2 =
+    # 5 m/s2 up, stops it within 4 mm).
+    Param("handover_tilt", 5.0, "deg",
+          "variant: the flip hands over to the nominal law only when the tilt is below "
+          "this (and the rate and fall are small)",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), lower=0.0, upper=45.0, lower_open=True),
+    Param("handover_rate", 1.0, "rad/s",
+          "variant: the flip hands over to the nominal law only when the roll/pitch rate "
+          "|(omega_1, omega_2)| is below this (and the tilt and fall are small)",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), lower=0.0, upper=10.0, lower_open=True),
+    Param("handover_vz", 0.2, "m/s",
+          "variant: the flip hands over to the nominal law only when the vertical speed "
+          "v_z is above minus this, i.e. the fall is arrested (and tilt and rate are small)",
+          "controller", "project choice (issue 5): see model/params.py",
+          fmus=("Quadrotor",), lower=0.0, upper=5.0),
 )
 
 #: Parameter names in vector order.

@@ -184,13 +184,28 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     print(f"  start-up (build check, FMU load, warm-up): {startup:.2f} s (excluded)")
     print(f"  wall time {best['total']:.3f} s, real-time factor "
           f"{args.duration / best['total']:.0f}x")
-    for part in ("fmu", "ekf", "sensors", "logging"):
-        print(f"  {part:<8} {best[part]:7.3f} s  {1e6 * best[part] / n:6.2f} us/step  "
-              f"{100 * best[part] / best['total']:5.1f} %")
-    other = best["total"] - sum(best[p] for p in ("fmu", "ekf", "sensors", "logging"))
-    print(f"  {'loop':<8} {other:7.3f} s  {1e6 * other / n:6.2f} us/step  "
-          f"{100 * other / best['total']:5.1f} %  (Python loop overhead)")
+    _breakdown(best, n)
+    # the same flight with sensors and EKF as separate calls, to time them apart
+    sep = min((flight.fly(sc, duration=args.duration, rate=args.rate,
+                          fused_estimator=False).wall for _ in range(args.repeat)),
+              key=lambda w: w["total"])
+    print(f"  with sensors and EKF as separate calls (sim.sensors + sim.ekf.MrpEkf): "
+          f"{sep['total']:.3f} s, {args.duration / sep['total']:.0f}x")
+    _breakdown(sep, n)
     return 0
+
+
+def _breakdown(wall: dict, n: int) -> None:
+    parts = [p for p in ("fmu", "estimator", "sensors", "ekf", "logging") if p in wall]
+    what = {"fmu": "fmi2SetReal + fmi2DoStep + fmi2GetReal",
+            "estimator": "sensors + MRP-EKF, one call of generated C",
+            "sensors": "sensor model", "ekf": "MRP-EKF step", "logging": "log rows, checks"}
+    for part in parts:
+        print(f"    {part:<9} {wall[part]:7.3f} s  {1e6 * wall[part] / n:6.2f} us/step  "
+              f"{100 * wall[part] / wall['total']:5.1f} %  {what[part]}")
+    other = wall["total"] - sum(wall[p] for p in parts)
+    print(f"    {'loop':<9} {other:7.3f} s  {1e6 * other / n:6.2f} us/step  "
+          f"{100 * other / wall['total']:5.1f} %  Python loop")
 
 
 def parser() -> argparse.ArgumentParser:

@@ -346,3 +346,56 @@ class MrpEkf:
         self._diag = (xp.reshape(-1, order="F"), Pp.reshape(-1, order="F"), y,
                       np.array([nis]), np.array([1.0 if sh else 0.0]))
         return xn.copy()
+
+
+class FusedEstimator:
+    """Sensors and EKF of one sample in one call of generated C
+    (``mrpquad_estimator_sample``), in place on the master's buffers.
+
+    It reads the true attitude and rate, the applied torque and the torque
+    estimate from ``y`` (the FMU output port's values, at the given offsets)
+    and writes the estimate into ``est`` (a view of the FMU input port's
+    values): per sample the Python side only copies the noise row in.  Same
+    arithmetic as :class:`Sensors` + :class:`MrpEkf` (tested), about three
+    times less overhead.  :meth:`sample` returns nothing; the measurement is
+    in :attr:`z`, the covariance in :attr:`P_flat` (column-major).
+    """
+
+    def __init__(self, sensors, y: np.ndarray, offsets: Mapping[str, int], est: np.ndarray,
+                 values: Mapping[str, float] | None = None, lib=None) -> None:
+        from codegen.clib import CLibrary
+        lib = lib or CLibrary()
+        self.sensors = sensors
+        self.p = np.array(params.vector(values), dtype=float)
+        self.noise = np.column_stack([sensors.gyro_noise, sensors.attitude_noise,
+                                      sensors.use_shadow.astype(float)])
+        f = lib.function("estimator_sample", private=True)
+        self._f = f
+        (self.x, self.P_flat, _, _, _, _, self._noise, self._have, bp, self._Ts) = f.inputs
+        bp[:] = self.p
+        for i, name in ((2, "tau"), (3, "tau_d"), (4, "sigma"), (5, "omega")):
+            f.bind("in", i, y[offsets[name]:offsets[name] + 3])
+        f.bind("out", 0, est)
+        self.est = est
+        self.P_next, self.z = f.outputs[1], f.outputs[2]
+        self._P0 = default_P0(values).reshape(-1, order="F")
+        self._have_k = sensors.have_attitude.astype(float)
+
+    def reset(self, k: int, sigma_true, omega_true) -> None:
+        """Start from the measurement of sample ``k`` with the default ``P0``."""
+        z, _ = self.sensors.measure(k, sigma_true, omega_true)
+        x0, _ = switch(z, self._P0.reshape(NX, NX, order="F"))
+        self.x[:] = x0
+        self.est[:] = x0
+        self.P_flat[:] = self._P0
+        self.z[:] = z
+
+    def sample(self, k: int, Ts: float) -> None:
+        """Measure sample ``k`` and update the estimate (in :attr:`est`)."""
+        self._noise[:] = self.noise[k]
+        self._have[0] = self._have_k[k]
+        if Ts != self._Ts[0]:
+            self._Ts[0] = Ts
+        self._f.run()
+        self.x[:] = self.est
+        self.P_flat[:] = self.P_next

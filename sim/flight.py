@@ -123,12 +123,16 @@ class _Progress:
 
 def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float | None = None,
         seed: int = 0, overrides: dict | None = None, progress: bool = False,
-        fmu_path=None, with_estimator: bool = True) -> FlightLog:
+        fmu_path=None, with_estimator: bool = True,
+        fused_estimator: bool = True) -> FlightLog:
     """Fly ``scenario`` and return its log (also when it stopped early).
 
     With ``with_estimator=False`` no sensors or EKF run: the estimate inputs
     carry the true attitude and rate, the measurement columns stay NaN (for
-    studies with ``attitude_source = 0``).
+    studies with ``attitude_source = 0``).  ``fused_estimator`` (default) runs
+    sensors and EKF as one call of generated C (:class:`sim.ekf.FusedEstimator`);
+    ``False`` runs :class:`sim.sensors.Sensors` and :class:`sim.ekf.MrpEkf`
+    separately, with the same results, and times them apart.
     """
     from codegen import BUILD, ensure_built
 
@@ -155,18 +159,20 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
     wall = {"fmu": 0.0, "ekf": 0.0, "sensors": 0.0, "logging": 0.0}
     log = FlightLog(scenario, values, t, outputs, inputs, meas, ekf_std, 0, wall)
 
-    if with_estimator:
-        from .ekf import MrpEkf
-        from .sensors import Sensors
-        sensors = Sensors(n_steps=n + 1, rate=rate, seed=seed, values=values)
-        ekf = MrpEkf(values=values)
     i_sig = OUTPUT_NAMES.index("sigma_1")
     i_om = OUTPUT_NAMES.index("omega_1")
     i_tau = OUTPUT_NAMES.index("tau_1")
     i_tdh = OUTPUT_NAMES.index("tau_d_hat_1")
     i_p = OUTPUT_NAMES.index("p_x")
     nr = len(closed_loop.REFERENCE)
-    fmu_params = None
+    if with_estimator:
+        from .ekf import FusedEstimator, MrpEkf
+        from .sensors import Sensors
+        sensors = Sensors(n_steps=n + 1, rate=rate, seed=seed, values=values)
+        have = sensors.have_attitude
+        if not fused_estimator:
+            ekf = MrpEkf(values=values)
+    ekf_var = np.full((n + 1, 6), np.nan)
     bar = _Progress(n, f"flying {scenario.name}", progress)
     perf = time.perf_counter
     t_start = perf()
@@ -175,48 +181,66 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         start = {k: float(v) for k, v in scenario.start.items()}
         sim.initialize(params=fmu_params, start=start)
         inp, out = sim.port(INPUT_NAMES), sim.port(OUTPUT_NAMES)
+        y, vals = out.values, inp.values   # the ports' buffers: y holds row k
+        est = vals[nr:nr + 6]               # the estimate inputs, written in place
         outputs[0] = sim.get(out)
         log.n_done = 1
+        if with_estimator and fused_estimator:
+            fused = FusedEstimator(sensors, y, {"sigma": i_sig, "omega": i_om, "tau": i_tau,
+                                                "tau_d": i_tdh}, est, values=values)
+            wall["estimator"] = wall.pop("sensors") + wall.pop("ekf")
         try:
             for k in range(n + 1):
                 a = perf()
-                y = outputs[k]
-                if with_estimator:
+                if not with_estimator:
+                    est[:] = y[i_sig:i_sig + 6]  # sigma_1..3, omega_1..3 are adjacent
+                    b = c = perf()
+                elif fused_estimator:
+                    if k == 0:
+                        fused.reset(0, y[i_sig:i_sig + 3], y[i_om:i_om + 3])
+                    else:
+                        fused.sample(k, h)
+                    b = c = perf()
+                    meas[k] = fused.z
+                    if not have[k]:
+                        meas[k, 0:3] = np.nan
+                    ekf_var[k] = fused.P_flat[::7]
+                else:
                     z, have_att = sensors.measure(k, y[i_sig:i_sig + 3], y[i_om:i_om + 3])
                     b = perf()
                     if k == 0:
-                        x_hat = ekf.reset(z)
+                        est[:] = ekf.reset(z)
                     else:
-                        x_hat = ekf.step(y[i_tau:i_tau + 3], y[i_tdh:i_tdh + 3], z, have_att,
-                                         h)
+                        est[:] = ekf.step(y[i_tau:i_tau + 3], y[i_tdh:i_tdh + 3], z, have_att,
+                                          h)
+                    c = perf()
                     meas[k] = z
-                    ekf_std[k] = ekf.std
-                else:
-                    b = perf()
-                    x_hat = y[i_sig:i_sig + 6]  # sigma_1..3, omega_1..3 are adjacent
-                c = perf()
-                vals = inputs[k]
+                    ekf_var[k] = ekf.std ** 2
                 vals[:nr] = ref[k]
-                vals[nr:nr + 6] = x_hat
                 vals[nr + 6:] = dist[k]
-                wall["sensors"] += b - a
-                wall["ekf"] += c - b
+                inputs[k] = vals
+                d = perf()
+                if "estimator" in wall:
+                    wall["estimator"] += d - a
+                else:
+                    wall["sensors"] += b - a
+                    wall["ekf"] += c - b
                 if k == n:
                     break  # the last row: measured and estimated, no step after it
-                inp.values[:] = vals
                 sim.set(inp)
                 sim.step(t[k], h)
                 outputs[k + 1] = sim.get(out)
                 log.n_done = k + 2
-                d = perf()
-                wall["fmu"] += d - c
+                e = perf()
+                wall["fmu"] += e - d
                 if k % CHECK_EVERY == 0 or k == n - 1:
                     _check_divergence(outputs, ref, t, k + 1, i_p)
                 bar.update(k + 1)
-                wall["logging"] += perf() - d
+                wall["logging"] += perf() - e
         except (FMUError, FlightDiverged) as exc:
             log.stopped = str(exc)
         finally:
             bar.close()
+    ekf_std[:] = np.sqrt(ekf_var)
     wall["total"] = perf() - t_start
     return log

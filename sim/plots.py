@@ -116,46 +116,42 @@ def fig_disturbances(log):
     return fig
 
 
-def fig_thrust(log):
-    """Fig 16: net thrust."""
+def _sample_plot(log, names, ylabel, title, shade=False):
+    """Controller outputs against time (row 0 has no sample yet)."""
     t = log.column("t")[1:]
     fig, ax = plt.subplots(figsize=(8, 3.5))
-    _shade_recovery(ax, log)
-    ax.plot(t, log.column("f_B")[1:], "b", lw=1)
+    if shade:
+        _shade_recovery(ax, log)
+    for n in names:
+        ax.plot(t, log.column(n)[1:], lw=1, label=n)
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("f_B [N]")
-    ax.set_title("net thrust (Fig 16)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
     ax.grid(alpha=0.3)
+    return fig, ax
+
+
+def fig_thrust(log):
+    """Fig 16: net thrust."""
+    fig, _ = _sample_plot(log, ["f_B"], "f_B [N]", "net thrust (Fig 16)", shade=True)
     return fig
 
 
 def fig_torques(log):
     """Fig 17: applied torques."""
-    t = log.column("t")[1:]
-    fig, ax = plt.subplots(figsize=(8, 3.5))
-    for i in "123":
-        ax.plot(t, log.column(f"tau_{i}")[1:], lw=1, label=f"tau_{i}")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("torque [N m]")
-    ax.set_title("applied torques (Fig 17)")
-    ax.grid(alpha=0.3)
+    fig, ax = _sample_plot(log, [f"tau_{i}" for i in "123"], "torque [N m]",
+                           "applied torques (Fig 17)")
     ax.legend(fontsize=8)
     return fig
 
 
 def fig_motors(log):
     """Fig 18: the four motor thrusts (and the motor limit when it applies)."""
-    t = log.column("t")[1:]
-    fig, ax = plt.subplots(figsize=(8, 3.5))
-    for i in "1234":
-        ax.plot(t, log.column(f"F_{i}")[1:], lw=1, label=f"F_{i}")
+    fig, ax = _sample_plot(log, [f"F_{i}" for i in "1234"], "thrust [N]",
+                           "motor thrusts (Fig 18)")
     v = log.values
     if v["use_motor_limits"]:
         ax.axhline(v["r"] * v["m"] * v["g"] / 4, color="k", ls=":", lw=1, label="r m g / 4")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("thrust [N]")
-    ax.set_title("motor thrusts (Fig 18)")
-    ax.grid(alpha=0.3)
     ax.legend(fontsize=8, ncol=5)
     return fig
 

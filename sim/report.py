@@ -69,7 +69,6 @@ def render(log, metrics: dict, data: dict, figures: list[str]) -> str:
     w = data["wall_time_s"]
     if w.get("total"):
         rtf = data["scenario"]["duration"] / w["total"] if w["total"] > 0 else math.nan
-        L += [f"Wall time {w['total']:.2f} s ({rtf:.0f}x real time): FMU {w['fmu']:.2f} s, "
-              f"EKF {w['ekf']:.2f} s, sensors {w['sensors']:.2f} s, logging "
-              f"{w['logging']:.2f} s.", ""]
+        parts = ", ".join(f"{k} {v:.2f} s" for k, v in w.items() if k != "total")
+        L += [f"Wall time {w['total']:.2f} s ({rtf:.0f}x real time): {parts}.", ""]
     return "\n".join(L)

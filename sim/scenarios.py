@@ -52,6 +52,12 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
                        "the paper's flight with each motor held in [0, r m g / 4]: what a "
                        "real vehicle with the paper's thrust-to-weight ratio would do",
                        use_motor_limits=1),
+    _PAPER.with_params("limited",
+                       "the paper's flight on a vehicle that could exist: each motor held in "
+                       "[0, r m g / 4], flown by the limits-aware variant (priority "
+                       "allocation, flip-and-brake recovery, retuned attitude gains; "
+                       "controller_variant = 1); MRP-EKF in the loop",
+                       use_motor_limits=1, controller_variant=1),
     Scenario(
         name="hover-upside-down",
         description="exactly inverted at rest (half turn about x), hover at [0, 0, 10] m, "

@@ -47,10 +47,13 @@ PLANT_PARAMS = ["m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits"
                 "n_substeps"]
 #: every gain the controller uses (Section IV-VII and the project's choices)
 GAINS = ["K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "L",
-         "L_r", "alpha", "cone_angle"]
-SWITCHES = ["use_recovery", "attitude_source", "use_exact_feedforward"]
-#: DESIGN.md names it, but it does not exist yet; allowed, not required
-FUTURE_PARAMS = {"controller_variant"}
+         "L_r", "alpha", "cone_angle",
+         # the limits-aware variant (issue 5, model/variant.py)
+         "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain",
+         "flip_lead_time", "flip_thrust_gain", "handover_tilt", "handover_rate", "handover_vz"]
+SWITCHES = ["use_recovery", "attitude_source", "use_exact_feedforward", "controller_variant"]
+#: names DESIGN.md announces that do not exist yet (allowed, not required): none left
+FUTURE_PARAMS: set[str] = set()
 FMI2_WARNING = 1
 
 
@@ -149,7 +152,7 @@ def test_variables_are_the_contract(quadrotor_fmu):
             assert v.unit == s.unit, v.name
             assert v.description.startswith(s.description), v.name
     for name in ("use_motor_limits", "use_recovery", "attitude_source", "n_substeps",
-                 "use_exact_feedforward"):
+                 "use_exact_feedforward", "controller_variant"):
         assert q.variables[name].type == "Integer", name
     assert q.variables["phi"].unit == "deg"
     assert q.variables["cone_angle"].unit == "deg"

@@ -487,9 +487,9 @@ def _tilt_numpy(sigma):
 
 def _tilt_scipy(sigma):
     n = Rotation.from_mrp(sigma).apply(E3)
-    # Minimal rotation taking e3 onto n; its angle is the tilt.
-    rot, _ = Rotation.align_vectors(n[None, :], E3[None, :])
-    return rot.magnitude()
+    # The angle between e3 and SciPy's body z axis by atan2, well-conditioned at 0
+    # and pi (Rotation.align_vectors, tried first, loses ~6e-6 rad near pi).
+    return np.arctan2(np.linalg.norm(np.cross(E3, n)), n @ E3)
 
 
 @SETTINGS

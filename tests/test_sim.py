@@ -216,8 +216,8 @@ def test_bench_prints_figures(capsys):
     assert cli.main(["bench", "--duration", "0.5", "--repeat", "1"]) == 0
     out = capsys.readouterr().out
     assert "real-time factor" in out
-    for part in ("fmu", "ekf", "sensors", "logging"):
-        assert f"  {part}" in out and "us/step" in out
+    for part in ("fmu", "estimator", "ekf", "sensors", "logging"):
+        assert f"    {part} " in out and "us/step" in out
 
 
 def test_robustness_small_sample(tmp_path, capsys):
@@ -267,3 +267,18 @@ def test_flight_stops_on_fmu_error_and_keeps_what_it_had():
     assert log.stopped == ("fmi2SetReal failed (error): fmi2SetReal: input p_d_z = inf is "
                            "not finite")
     assert log.n_done == 1 and np.isfinite(log.outputs[:1]).all()
+
+
+def test_fused_estimator_equals_separate_sensors_and_ekf():
+    """One call of generated C per sample gives bit for bit what Sensors + MrpEkf
+    give, through a flip (the paper's start) with attitude solutions in both sets."""
+    sc = scenarios.get("paper")
+    a = flight.fly(sc, duration=2.0, seed=3)
+    b = flight.fly(sc, duration=2.0, seed=3, fused_estimator=False)
+    assert a.stopped is None and b.stopped is None
+    for x, y in ((a.outputs, b.outputs), (a.inputs, b.inputs), (a.ekf_std, b.ekf_std)):
+        np.testing.assert_array_equal(x, y)
+    np.testing.assert_array_equal(np.isnan(a.meas), np.isnan(b.meas))
+    np.testing.assert_array_equal(a.meas[np.isfinite(a.meas)], b.meas[np.isfinite(b.meas)])
+    assert set(a.wall) >= {"fmu", "estimator", "logging"}
+    assert set(b.wall) >= {"fmu", "sensors", "ekf", "logging"}

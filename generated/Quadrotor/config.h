@@ -2,15 +2,15 @@
 #ifndef MRPQUAD_CONFIG_H
 #define MRPQUAD_CONFIG_H
 #define MODEL_IDENTIFIER "Quadrotor"
-#define MODEL_GUID "{af370958-f679-567d-b722-b48b0d008f6b}"
+#define MODEL_GUID "{866df287-a2aa-5793-93a0-5151b5b4b0aa}"
 #define MODEL_HAS_ME 0
 #define MODEL_NX 12
 #define MODEL_NU 21
-#define MODEL_NP 34
+#define MODEL_NP 45
 #define MODEL_NY 19
 #define MODEL_NZ 20
-#define N_REAL_VARS 73
-#define N_INT_VARS 5
+#define N_REAL_VARS 83
+#define N_INT_VARS 6
 /* index of each parameter in p[] */
 #define P_M 0
 #define P_D 1
@@ -46,6 +46,17 @@
 #define P_EKF_OMEGA_DOT_STD 31
 #define P_EKF_P0_SIGMA_STD 32
 #define P_EKF_P0_OMEGA_STD 33
+#define P_CONTROLLER_VARIANT 34
+#define P_ATT_BANDWIDTH 35
+#define P_ATT_DAMPING 36
+#define P_FLIP_BRAKING 37
+#define P_FLIP_TILT_GAIN 38
+#define P_FLIP_RATE_GAIN 39
+#define P_FLIP_LEAD_TIME 40
+#define P_FLIP_THRUST_GAIN 41
+#define P_HANDOVER_TILT 42
+#define P_HANDOVER_RATE 43
+#define P_HANDOVER_VZ 44
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Quadrotor"
-  guid="{af370958-f679-567d-b722-b48b0d008f6b}"
+  guid="{866df287-a2aa-5793-93a0-5151b5b4b0aa}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); controller sampled once per communication step, plant by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"
@@ -30,6 +30,7 @@
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="s/m"><BaseUnit s="1" m="-1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -349,6 +350,50 @@
     <!-- 78 -->
     <ScalarVariable name="attitude_source" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="0: the controller uses the true attitude and rate; 1: the estimate inputs sigma_hat, omega_hat (position and velocity are always the true ones) (0 &lt;= attitude_source &lt;= 1; project choice)">
       <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 79 -->
+    <ScalarVariable name="controller_variant" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="0: the paper's laws as printed; 1: the limits-aware variant (priority allocation, flip-and-brake recovery, retuned attitude gains; model/variant.py) (0 &lt;= controller_variant &lt;= 1; project choice (issue 5))">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 80 -->
+    <ScalarVariable name="att_bandwidth" valueReference="73" causality="parameter" variability="fixed" initial="exact" description="variant: natural frequency of the linearised attitude loop on the slower tilt axis; K_r = 4 att_bandwidth^2 max(J_1, J_2) (0 &lt; att_bandwidth; project choice (issue 5): see model/params.py)">
+      <Real unit="rad/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- 81 -->
+    <ScalarVariable name="att_damping" valueReference="74" causality="parameter" variability="fixed" initial="exact" description="variant: damping ratio of the linearised attitude loop on every axis; Q_i = att_damping sqrt(K_r J_i) (0 &lt; att_damping; project choice (issue 5): see model/params.py)">
+      <Real unit="1" min="0.0" start="0.9"/>
+    </ScalarVariable>
+    <!-- 82 -->
+    <ScalarVariable name="flip_braking" valueReference="75" causality="parameter" variability="fixed" initial="exact" description="variant: share of the largest angular acceleration used by the square-root braking curve of the flip (0 &lt; flip_braking &lt;= 1; project choice (issue 5): see model/params.py)">
+      <Real unit="1" min="0.0" max="1.0" start="0.7"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="flip_tilt_gain" valueReference="76" causality="parameter" variability="fixed" initial="exact" description="variant: slope of the flip's desired tilt rate near upright (linear part of the braking curve) (0 &lt; flip_tilt_gain; project choice (issue 5): see model/params.py)">
+      <Real unit="1/s" min="0.0" start="40.0"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="flip_rate_gain" valueReference="77" causality="parameter" variability="fixed" initial="exact" description="variant: gain of the flip's rate loop, angular acceleration per rate error (0 &lt; flip_rate_gain; project choice (issue 5): see model/params.py)">
+      <Real unit="1/s" min="0.0" start="160.0"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="flip_lead_time" valueReference="78" causality="parameter" variability="fixed" initial="exact" description="variant: look-ahead of the up direction (body frame) for the choice of the flip's tilt axis while inverted (0 &lt;= flip_lead_time &lt;= 1; project choice (issue 5): see model/params.py)">
+      <Real unit="s" min="0.0" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="flip_thrust_gain" valueReference="79" causality="parameter" variability="fixed" initial="exact" description="variant: vertical-speed gain of the flip's thrust request (0 &lt;= flip_thrust_gain; project choice (issue 5): see model/params.py)">
+      <Real unit="1/s" min="0.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="handover_tilt" valueReference="80" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the tilt is below this (and the rate and fall are small) (0 &lt; handover_tilt &lt;= 45; project choice (issue 5): see model/params.py)">
+      <Real unit="deg" min="0.0" max="45.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="handover_rate" valueReference="81" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the roll/pitch rate |(omega_1, omega_2)| is below this (and the tilt and fall are small) (0 &lt; handover_rate &lt;= 10; project choice (issue 5): see model/params.py)">
+      <Real unit="rad/s" min="0.0" max="10.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="handover_vz" valueReference="82" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the vertical speed v_z is above minus this, i.e. the fall is arrested (and tilt and rate are small) (0 &lt;= handover_vz &lt;= 5; project choice (issue 5): see model/params.py)">
+      <Real unit="m/s" min="0.0" max="5.0" start="0.2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

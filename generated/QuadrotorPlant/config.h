@@ -2,11 +2,11 @@
 #ifndef MRPQUAD_CONFIG_H
 #define MRPQUAD_CONFIG_H
 #define MODEL_IDENTIFIER "QuadrotorPlant"
-#define MODEL_GUID "{32909ff7-5626-5b00-aa45-67bf33d4cb73}"
+#define MODEL_GUID "{705eb0fa-0ff4-5100-a1b3-a01506767eec}"
 #define MODEL_HAS_ME 1
 #define MODEL_NX 12
 #define MODEL_NU 10
-#define MODEL_NP 34
+#define MODEL_NP 45
 #define MODEL_NY 0
 #define MODEL_NZ 0
 #define N_REAL_VARS 42
@@ -46,6 +46,17 @@
 #define P_EKF_OMEGA_DOT_STD 31
 #define P_EKF_P0_SIGMA_STD 32
 #define P_EKF_P0_OMEGA_STD 33
+#define P_CONTROLLER_VARIANT 34
+#define P_ATT_BANDWIDTH 35
+#define P_ATT_DAMPING 36
+#define P_FLIP_BRAKING 37
+#define P_FLIP_TILT_GAIN 38
+#define P_FLIP_RATE_GAIN 39
+#define P_FLIP_LEAD_TIME 40
+#define P_FLIP_THRUST_GAIN 41
+#define P_HANDOVER_TILT 42
+#define P_HANDOVER_RATE 43
+#define P_HANDOVER_VZ 44
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1

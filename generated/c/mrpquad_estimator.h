@@ -53,6 +53,24 @@ int mrpquad_ekf_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_i
 #define mrpquad_ekf_step_SZ_RES 7
 #define mrpquad_ekf_step_SZ_IW 0
 #define mrpquad_ekf_step_SZ_W 0
+int mrpquad_estimator_sample(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int mrpquad_estimator_sample_checkout(void);
+void mrpquad_estimator_sample_release(int mem);
+void mrpquad_estimator_sample_incref(void);
+void mrpquad_estimator_sample_decref(void);
+casadi_int mrpquad_estimator_sample_n_in(void);
+casadi_int mrpquad_estimator_sample_n_out(void);
+casadi_real mrpquad_estimator_sample_default_in(casadi_int i);
+const char* mrpquad_estimator_sample_name_in(casadi_int i);
+const char* mrpquad_estimator_sample_name_out(casadi_int i);
+const casadi_int* mrpquad_estimator_sample_sparsity_in(casadi_int i);
+const casadi_int* mrpquad_estimator_sample_sparsity_out(casadi_int i);
+int mrpquad_estimator_sample_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int mrpquad_estimator_sample_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define mrpquad_estimator_sample_SZ_ARG 10
+#define mrpquad_estimator_sample_SZ_RES 3
+#define mrpquad_estimator_sample_SZ_IW 0
+#define mrpquad_estimator_sample_SZ_W 0
 void mrpquad_estimator_casadi_version(int* major, int* minor, int* patch);
 int mrpquad_estimator_casadi_int_size(void);
 int mrpquad_estimator_casadi_real_size(void);

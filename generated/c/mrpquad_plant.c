@@ -104,12 +104,12 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_casadi_real_size(void) { return (int) siz
 
 static const casadi_int casadi_s0[3] = {12, 1, 1};
 static const casadi_int casadi_s1[3] = {10, 1, 1};
-static const casadi_int casadi_s2[3] = {34, 1, 1};
+static const casadi_int casadi_s2[3] = {45, 1, 1};
 static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {4, 1, 1};
 static const casadi_int casadi_s5[3] = {3, 1, 1};
 
-/* mrpquad_plant_ode:(x[12],u[10],p[34])->(xdot[12]) */
+/* mrpquad_plant_ode:(x[12],u[10],p[45])->(xdot[12]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16;
@@ -427,7 +427,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_ode_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* mrpquad_plant_ode_jvp:(x[12],u[10],p[34],dx[12],du[10])->(dxdot[12]) */
+/* mrpquad_plant_ode_jvp:(x[12],u[10],p[45],dx[12],du[10])->(dxdot[12]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -978,7 +978,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_ode_jvp_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* mrpquad_plant_step:(x[12],u[10],p[34],h)->(x_next[12]) */
+/* mrpquad_plant_step:(x[12],u[10],p[45],h)->(x_next[12]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -2046,7 +2046,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_step_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* mrpquad_plant_wrench:(F[4],p[34])->(F_applied[4],f_B,tau[3]) */
+/* mrpquad_plant_wrench:(F[4],p[45])->(F_applied[4],f_B,tau[3]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=5.0000000000000000e-01;
@@ -2224,7 +2224,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_wrench_work_bytes(casadi_int *sz_arg, cas
   return 0;
 }
 
-/* mrpquad_plant_invariants:(x[12],p[34])->(H_I[3],E_rot) */
+/* mrpquad_plant_invariants:(x[12],p[45])->(H_I[3],E_rot) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21;

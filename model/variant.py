@@ -1,0 +1,247 @@
+"""The limits-aware variant of the controller (``controller_variant = 1``, issue 5).
+
+The paper's laws assume motors that can push and pull without bound (flown
+unlimited, the paper's flight asks -84..+89 N of a motor that gives 0..4.02 N,
+``r m g / 4``).  The variant
+keeps the paper's structure (observers, bounded outer loop, command filter,
+nonlinear PID inner loop, a recovery at the start of the flight) and changes
+three things, each a small pure function here:
+
+* :func:`allocate_priority`: saturation-aware allocation.  When ``M^-1 [f_B,
+  tau]`` leaves the box ``[0, F_max]^4``, keep the roll/pitch torque first (its
+  direction intact, scaled to fit), then the collective thrust in the room
+  left, then the yaw torque; a closed form (no iterations).
+* :func:`flip_command`: flip-and-brake recovery in place of Section VI's open
+  loop: the tilt rate follows a square-root braking curve with the largest
+  angular acceleration the box gives about the tilt axis, the thrust is
+  ``max(0, cos tilt)`` times a vertical-speed law, and :func:`handover_ready`
+  says when the nominal law may take over (upright, rate small, fall arrested).
+* :func:`retuned_gains`: attitude gains from a stated bandwidth and damping.
+
+:func:`model.control.step` selects between the paper's laws and these with
+``controller_variant``; the paper's path is unchanged.
+"""
+from __future__ import annotations
+
+import math
+
+import casadi as ca
+
+from . import control, mrp, plant
+from .params import Symbols
+
+#: Below this norm the tilt axis counts as undefined (exactly inverted or upright).
+AXIS_EPS = 1e-9
+
+
+# --------------------------------------------------------------------------
+# retuned attitude gains
+# --------------------------------------------------------------------------
+def retuned_gains(P: Symbols):
+    """``(K_r, Q)``: the variant's gains of Eq 63 from ``att_bandwidth``, ``att_damping``.
+
+    Linearised about ``sigma_e = 0`` (``sigma_e ~ angle/4``, ``sigma_e_dot =
+    delta_omega/4``), Eq 63 gives per body axis ``J_i angle'' + Q_i angle' +
+    K_r/4 angle = 0``.  ``K_r = 4 w^2 max(J_1, J_2)`` gives the slower tilt axis
+    exactly the bandwidth ``w`` (the scalar ``K_r`` of Eq 56 is kept: the log
+    term of the Lyapunov function needs it scalar), and ``Q_i = zeta sqrt(K_r J_i)``
+    gives every axis the damping ``zeta`` (Q diagonal positive definite: Eq 61
+    still holds).
+
+    Returns ``K_r`` (SX scalar, N m) and ``Q`` (SX 3-vector, N m s).
+    """
+    J_tilt = ca.fmax(P.J_1, P.J_2)
+    K_r = 4 * P.att_bandwidth ** 2 * J_tilt
+    Q = P.att_damping * ca.sqrt(K_r * ca.vertcat(P.J_1, P.J_2, P.J_3))
+    return K_r, Q
+
+
+# --------------------------------------------------------------------------
+# saturation-aware allocation
+# --------------------------------------------------------------------------
+def _clamp(x, lo, hi):
+    return ca.fmin(ca.fmax(x, lo), hi)
+
+
+def allocate_priority(f_B, tau, P: Symbols):
+    """Motor thrusts for the wrench ``[f_B, tau]`` inside the box ``[0, F_max]^4``, N.
+
+    The rule (``F_max = r m g / 4``), with ``u_0 = f_B/4``, ``u_1 = tau_1/(4 d)``,
+    ``u_2 = tau_2/(4 d)``, ``u_3 = tau_3/(4 c)`` so that ``F = M^-1 w`` reads
+    ``F_1 = u_0 + u_1 + u_2 + u_3``, ``F_2 = u_0 + u_1 - u_2 - u_3``,
+    ``F_3 = u_0 - u_1 - u_2 + u_3``, ``F_4 = u_0 - u_1 + u_2 - u_3`` (Eq 10):
+
+    1. roll/pitch torque: a wrench with ``(u_1, u_2)`` fits the box for some
+       thrust and yaw iff ``|u_1| + |u_2| <= F_max/2`` (motors 1, 3 hold ``p +- A``
+       and 2, 4 ``q +- B`` with ``A = u_1 + u_2``, ``B = u_1 - u_2``, ``p = u_0 +
+       u_3``, ``q = u_0 - u_3``); outside that diamond ``(tau_1, tau_2)`` is scaled
+       down onto it, direction kept;
+    2. thrust: with ``a = |A|``, ``b = |B|`` the feasible ``u_0`` is
+       ``[(a + b)/2, F_max - (a + b)/2]``; ``f_B`` is clamped to it;
+    3. yaw: with ``u_0`` fixed the feasible ``u_3`` is ``[max(a - u_0, u_0 - F_max +
+       b), min(F_max - a - u_0, u_0 - b)]``; ``tau_3`` is clamped to it.
+
+    Each stage takes the value nearest to the request among those that leave the
+    earlier stages' values feasible, so the applied wrench is the best one in the
+    box in that priority order.  When ``M^-1 w`` is already inside the box it is
+    returned unchanged (:func:`model.control.allocate`, bit for bit); with
+    ``use_motor_limits = 0`` there is no box and ``M^-1 w`` is returned.  ``c = 0``
+    (no yaw authority): ``u_3`` is chosen nearest to 0.
+    """
+    F_max = plant.max_motor_thrust(P)
+    plain = control.allocate(f_B, tau, P)
+    inside = ca.logic_and(ca.mmin(plain) >= 0, ca.mmax(plain) <= F_max)
+
+    u0_req = f_B / 4
+    u1 = tau[0] / (4 * P.d)
+    u2 = tau[1] / (4 * P.d)
+    u3_req = ca.if_else(P.c > 0, tau[2] / (4 * ca.fmax(P.c, mrp.TINY)), 0)
+    # 1. roll/pitch torque onto the diamond |u1| + |u2| <= F_max / 2
+    n = ca.fabs(u1) + ca.fabs(u2)
+    scale = ca.if_else(n > F_max / 2, F_max / 2 / ca.fmax(n, mrp.TINY), 1)
+    u1, u2 = scale * u1, scale * u2
+    a = ca.fabs(u1 + u2)
+    b = ca.fabs(u1 - u2)
+    # 2. thrust in the room left
+    u0 = _clamp(u0_req, (a + b) / 2, F_max - (a + b) / 2)
+    # 3. yaw in the room left
+    u3 = _clamp(u3_req, ca.fmax(a - u0, u0 - F_max + b), ca.fmin(F_max - a - u0, u0 - b))
+    F = ca.vertcat(u0 + u1 + u2 + u3, u0 + u1 - u2 - u3, u0 - u1 - u2 + u3,
+                   u0 - u1 + u2 - u3)
+    limited = ca.if_else(inside, plain, F)
+    return ca.if_else(P.use_motor_limits > 0.5, limited, plain)
+
+
+def max_tilt_acceleration(k, P: Symbols):
+    """Largest angular acceleration about the body-frame tilt axis ``k`` (unit, in the
+    body x-y plane) that the motor box gives, rad/s2.
+
+    ``tau = alpha J k`` fits the torque diamond ``|tau_1| + |tau_2| <= 2 d F_max``
+    of :func:`allocate_priority` iff ``alpha <= 2 d F_max / (J_1 |k_1| + J_2 |k_2|)``
+    (339 rad/s2 about x, 288 about y, 220 about the diagonal for Fig 4).
+    """
+    return (2 * P.d * plant.max_motor_thrust(P)
+            / (P.J_1 * ca.fabs(k[0]) + P.J_2 * ca.fabs(k[1])))
+
+
+# --------------------------------------------------------------------------
+# flip-and-brake recovery
+# --------------------------------------------------------------------------
+def up_in_body(sigma):
+    """The inertial up direction in body components, ``b = R(sigma) e3``; ``b_3``
+    is the cosine of the tilt (Eq 65)."""
+    return mrp.R(sigma) @ ca.SX([0, 0, 1])
+
+
+def tilt_axis(sigma, omega, P: Symbols):
+    """Unit tilt axis ``k`` (body x-y components, SX 2) of the flip.
+
+    The rotation about ``k = e3 x b / |e3 x b|`` turns the body z axis onto the
+    up direction ``b`` (:func:`up_in_body`) the short way.  While inverted the
+    axis is taken from ``b`` predicted ``flip_lead_time`` ahead,
+    ``b - T (omega x b)`` (``b_dot = -omega x b``), weighted by ``max(0, -cos
+    tilt)``, so that a spinning inverted vehicle keeps turning the way it spins.
+    Where that axis is undefined (exactly inverted and not turning: every tilt
+    axis is as short), a motor diagonal is taken, ``(sign sigma_1, sign
+    sigma_2) / sqrt 2`` with ``sign 0 = +1``: deterministic, no division, and the
+    flip that loses the least height from rest.  A torque about a diagonal comes
+    from one motor at the lever ``sqrt(2) d`` (the two motors on the diagonal
+    give none), i.e. ``sqrt(2) d`` N m per N of thrust against ``d`` about x or y:
+    while inverted that thrust pushes down.  (From rest, through the FMU: 0.37 m
+    lost about a diagonal, 0.41 m about x, 0.48 m about y.)  The heading then
+    changes by 90 deg or less, which the nominal law corrects after the hand-over.
+    """
+    b = up_in_body(sigma)
+    lead = P.flip_lead_time * ca.fmax(0, -b[2])
+    bL = b - lead * ca.cross(omega, b)
+    ax = ca.vertcat(-bL[1], bL[0])
+    n = ca.norm_2(ax)
+    diagonal = ca.vertcat(ca.if_else(sigma[0] >= 0, 1, -1),
+                          ca.if_else(sigma[1] >= 0, 1, -1)) / math.sqrt(2)
+    return ca.if_else(n > AXIS_EPS, ax / ca.fmax(n, AXIS_EPS), diagonal)
+
+
+def angle_to_go(k, sigma):
+    """Rotation about the tilt axis ``k`` still needed to be upright, rad.
+
+    ``atan2(k . (e3 x b), b_3)`` wrapped into ``[-pi/2, 3 pi/2)``: the tilt itself
+    when ``k`` is the short-way axis, ``2 pi - tilt`` when the look-ahead of
+    :func:`tilt_axis` chose to go over the top.
+    """
+    b = up_in_body(sigma)
+    y = k[0] * (-b[1]) + k[1] * b[0]
+    th = ca.atan2(y, b[2])
+    return ca.if_else(th < -math.pi / 2, th + 2 * math.pi, th)
+
+
+def braking_rate(theta, alpha_max, P: Symbols):
+    """Desired tilt rate on the braking curve, rad/s (positive reduces ``theta``).
+
+    ``sign(theta) min(flip_tilt_gain |theta|, sqrt(2 flip_braking alpha_max |theta|))``:
+    the square-root curve on which a deceleration of ``flip_braking alpha_max``
+    stops the turn exactly upright, linear near upright so that the rate loop
+    does not chatter on the curve's infinite slope at 0.
+    """
+    mag = ca.fmin(P.flip_tilt_gain * ca.fabs(theta),
+                  ca.sqrt(2 * P.flip_braking * alpha_max * ca.fabs(theta)))
+    return ca.sign(theta) * mag
+
+
+def flip_thrust(sigma, v_z, P: Symbols):
+    """Collective thrust request of the flip, N.
+
+    ``max(0, cos tilt) min(r m g, m max(0, g - flip_thrust_gain v_z))``: nothing
+    while the body z axis points below the horizon, the full ``r m g`` (times the
+    cosine) while falling faster than ``(r - 1) g / flip_thrust_gain``, the
+    weight when not falling.  The allocation may add the thrust its torque needs
+    (a torque needs ``f_B >= |tau_1| / d``-type thrust: motors only push).
+    """
+    c = up_in_body(sigma)[2]
+    level = ca.fmin(P.r * P.m * P.g, P.m * ca.fmax(0, P.g - P.flip_thrust_gain * v_z))
+    return ca.fmax(0, c) * level
+
+
+def flip_command(sigma, omega, v_z, P: Symbols):
+    """``(f_B, tau, k, theta)``: thrust (N) and torque (N m) requested by the flip,
+    its tilt axis (body x-y) and the angle to go (rad).
+
+    The tilt rate ``omega . k`` follows :func:`braking_rate` through a rate loop,
+    the roll/pitch rate across the axis and the yaw rate are damped by it:
+    ``alpha = flip_rate_gain (omega_des k - omega)`` (body frame, ``omega_des``
+    along ``k`` only), ``tau = J alpha + omega x J omega``.  The gain is high, so
+    far from upright the request leaves the box and :func:`allocate_priority`
+    applies the largest torque in its direction: full acceleration, then full
+    braking along the square-root curve.
+    """
+    k = tilt_axis(sigma, omega, P)
+    theta = angle_to_go(k, sigma)
+    w_des = braking_rate(theta, max_tilt_acceleration(k, P), P)
+    w_cmd = ca.vertcat(w_des * k[0], w_des * k[1], 0)
+    J = plant.inertia(P)
+    alpha = P.flip_rate_gain * (w_cmd - omega)
+    tau = J @ alpha + ca.cross(omega, J @ omega)
+    return flip_thrust(sigma, v_z, P), tau, k, theta
+
+
+def handover_ready(sigma, omega, v_z, P: Symbols):
+    """1 when the nominal law may take over from the flip: tilt below
+    ``handover_tilt`` (deg), roll/pitch rate ``|(omega_1, omega_2)|`` below
+    ``handover_rate`` and the fall arrested, ``v_z > -handover_vz``."""
+    upright = control.tilt_deg(sigma) < P.handover_tilt
+    slow = ca.norm_2(omega[0:2]) < P.handover_rate
+    not_falling = v_z > -P.handover_vz
+    return ca.logic_and(ca.logic_and(upright, slow), not_falling)
+
+
+def recovery_active(latch, initialised, phi_deg, ready, P: Symbols):
+    """1 while the variant's flip runs.
+
+    It starts where the paper's recovery starts (on the first step of the
+    flight, ``initialised = 0``, with ``use_recovery = 1`` and ``phi >
+    cone_angle``) and then runs, latched, until :func:`handover_ready`; never
+    again after that.  A start inside the cone never flips.
+    """
+    start = phi_deg > P.cone_angle
+    go_on = ca.logic_not(ready)
+    return ca.logic_and(ca.logic_and(latch > 0.5, P.use_recovery > 0.5),
+                        ca.if_else(initialised > 0.5, go_on, start))

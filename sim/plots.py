@@ -175,14 +175,18 @@ def fig_ekf(log):
     e = ekf_error(log)
     std = log.ekf_std[:log.n_done, 0:3]
     fig, axs = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    settled = t >= min(0.5, t[-1] / 2)  # scale to the filter after its start-up
     for i, ax in enumerate(axs):
         ax.plot(t, e[:, i], "b", lw=0.8, label="estimate - truth")
         ax.plot(t, 3 * std[:, i], "r--", lw=0.8, label="+-3 sigma (EKF)")
         ax.plot(t, -3 * std[:, i], "r--", lw=0.8)
+        span = np.nanmax(np.abs(np.r_[e[settled, i], 3 * std[settled, i]]))
+        if np.isfinite(span) and span > 0:
+            ax.set_ylim(-1.5 * span, 1.5 * span)
         ax.set_ylabel(f"d sigma_{i + 1}")
         ax.grid(alpha=0.3)
     axs[0].legend(fontsize=8)
-    axs[0].set_title("MRP-EKF attitude error and its 3-sigma bounds")
+    axs[0].set_title("MRP-EKF attitude error and its 3-sigma bounds (scaled to t >= 0.5 s)")
     axs[-1].set_xlabel("t [s]")
     return fig
 

@@ -43,9 +43,10 @@ def ensure_built(build: Path = BUILD) -> None:
     """Build from the committed ``generated/`` when an artifact is missing or
     older than its sources (no regeneration: that is ``python -m codegen``)."""
     from . import fmus
+    from .build import library_path
     from .generate import C_DIR
     targets = [build / f"{s.identifier}.fmu" for s in fmus.all_fmus()]
-    targets.append(build / "libmrpquad.so")
+    targets.append(library_path(build))
     sources = [p for p in list(GENERATED.rglob("*")) + list(C_DIR.iterdir()) if p.is_file()]
     newest = max(p.stat().st_mtime for p in sources)
     if all(t.exists() and t.stat().st_mtime >= newest for t in targets):

@@ -71,9 +71,15 @@ def _compile(sources: list[Path], include: list[Path], out: Path, hidden: bool) 
         _run([cc, "-shared", "-o", str(out), *objs, "-lm"])
 
 
+def library_path(build: Path) -> Path:
+    """Where :func:`build_library` puts the library: ``build/libmrpquad.so`` (the
+    platform's shared-library extension)."""
+    return build / ("libmrpquad" + fmpy.sharedLibraryExtension)
+
+
 def build_library(gen: Path, build: Path) -> Path:
     """Compile every generated function into ``build/libmrpquad.so``."""
-    out = build / ("libmrpquad" + fmpy.sharedLibraryExtension)
+    out = library_path(build)
     _compile(sorted((gen / "c").glob("mrpquad_*.c")), [gen / "c"], out, hidden=False)
     return out
 

@@ -99,9 +99,10 @@ class CLibrary:
 
     def __init__(self, path: Path | None = None, manifest: Path | None = None) -> None:
         from . import ensure_built
+        from .build import library_path
         if path is None:
             ensure_built()
-            path = BUILD / "libmrpquad.so"
+            path = library_path(BUILD)
         manifest = manifest or GENERATED / "c" / "manifest.json"
         self.path = Path(path)
         self.manifest = json.loads(Path(manifest).read_text())

@@ -141,6 +141,9 @@ def quadrotor_fmu() -> FmuSpec:
         z_start=tuple(control.xc0()),
         z_names=control.STATE_NAMES,
         default_stop=40.0,
+        # the plant input [F, d, tau_d] that quadrotor_model.c assembles
+        extra_defines={"N_MOTORS": len(plant.MOTORS),
+                       "N_DISTURBANCES": len(plant.DISTURBANCES), "N_PLANT_U": plant.NU},
     )
 
 

@@ -266,6 +266,7 @@ def _guid(spec: fmu_specs.FmuSpec, gen: Path) -> str:
     """GUID from a hash of everything that defines the FMU."""
     h = hashlib.sha256()
     h.update(render_model_description(spec, "").encode())
+    h.update(render_config(spec, "").encode())
     h.update(render_tables(spec).encode())
     for name, path in sorted(fmu_source_paths(spec, gen).items()):
         if name not in ("config.h", "tables.h"):

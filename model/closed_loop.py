@@ -12,11 +12,7 @@ import casadi as ca
 
 from . import control, plant
 from .params import Symbols
-from .plant import Signal
-
-
-def _vec(prefix: str, suffixes, unit: str, what: str) -> tuple[Signal, ...]:
-    return tuple(Signal(f"{prefix}{s}", unit, f"{what}, {s} component") for s in suffixes)
+from .plant import Signal, vec_signals as _vec
 
 
 REFERENCE: tuple[Signal, ...] = (

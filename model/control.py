@@ -30,7 +30,7 @@ import casadi as ca
 
 from . import mrp, observer, plant
 from .params import Symbols
-from .plant import Signal, inertia
+from .plant import Signal, inertia, vec_signals as _vec
 
 _E3 = ca.SX([0, 0, 1])
 #: Two motor-pair height sums closer than this (times d, m) count as a tie.
@@ -38,10 +38,6 @@ PAIR_TIE_TOLERANCE = 1e-9
 
 #: Adjacent motor pairs of Eq 67, in tie-break order (the first wins a tie).
 MOTOR_PAIRS = ((0, 1), (1, 2), (2, 3), (3, 0))
-
-
-def _vec(prefix: str, suffixes, unit: str, what: str) -> tuple[Signal, ...]:
-    return tuple(Signal(f"{prefix}{s}", unit, f"{what}, {s} component") for s in suffixes)
 
 
 #: Controller state ``xc`` of :func:`step`, in vector order.
@@ -74,9 +70,6 @@ OUTPUTS: tuple[Signal, ...] = (
 )
 OUTPUT_NAMES: tuple[str, ...] = tuple(s.name for s in OUTPUTS)
 NOUT = len(OUTPUTS)
-
-NREF = 9  #: reference ``[p_d, v_d, a_d]``
-NEST = 6  #: attitude estimate ``[sigma_hat, omega_hat]``
 
 # positions in xc
 _ZD, _ZT, _SC, _SCD, _INT, _DW0 = (slice(3 * i, 3 * i + 3) for i in range(6))

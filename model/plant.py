@@ -24,20 +24,21 @@ class Signal:
     description: str
 
 
-def _vec(prefix: str, suffixes, unit: str, what: str) -> tuple[Signal, ...]:
+def vec_signals(prefix: str, suffixes, unit: str, what: str) -> tuple[Signal, ...]:
+    """The signals ``prefix + s`` for each suffix ``s`` (the components of one vector)."""
     return tuple(Signal(f"{prefix}{s}", unit, f"{what}, {s} component") for s in suffixes)
 
 
 STATES: tuple[Signal, ...] = (
-    _vec("p_", "xyz", "m", "position in the inertial frame")
-    + _vec("v_", "xyz", "m/s", "velocity in the inertial frame")
-    + _vec("sigma_", "123", "1", "MRP of the body frame relative to the inertial frame")
-    + _vec("omega_", "123", "rad/s", "body angular velocity in the body frame")
+    vec_signals("p_", "xyz", "m", "position in the inertial frame")
+    + vec_signals("v_", "xyz", "m/s", "velocity in the inertial frame")
+    + vec_signals("sigma_", "123", "1", "MRP of the body frame relative to the inertial frame")
+    + vec_signals("omega_", "123", "rad/s", "body angular velocity in the body frame")
 )
-MOTORS: tuple[Signal, ...] = _vec("F_", "1234", "N", "motor thrust along body z")
+MOTORS: tuple[Signal, ...] = vec_signals("F_", "1234", "N", "motor thrust along body z")
 DISTURBANCES: tuple[Signal, ...] = (
-    _vec("d_", "xyz", "N", "force disturbance in the inertial frame")
-    + _vec("tau_d_", "123", "N.m", "torque disturbance in the body frame")
+    vec_signals("d_", "xyz", "N", "force disturbance in the inertial frame")
+    + vec_signals("tau_d_", "123", "N.m", "torque disturbance in the body frame")
 )
 INPUTS: tuple[Signal, ...] = MOTORS + DISTURBANCES
 
@@ -84,7 +85,11 @@ def mixer(P: Symbols):
 
 
 def max_motor_thrust(P: Symbols):
-    """Largest thrust of one motor, ``r m g / 4`` (Section VI: ``T_m = r m g``)."""
+    """Largest thrust of one motor, ``r m g / 4`` (Section VI: ``T_m = r m g``).
+
+    ``P`` may also hold numbers (any object with attributes ``r``, ``m``, ``g``,
+    e.g. ``SimpleNamespace(**values)``): the result is then a number.
+    """
     return P.r * P.m * P.g / 4
 
 

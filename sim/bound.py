@@ -46,10 +46,12 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
+from types import SimpleNamespace
 
 import numpy as np
 
 from model import params as ptable
+from model.plant import max_motor_thrust
 
 
 @dataclass(frozen=True)
@@ -113,7 +115,7 @@ class Bound:
 def _vehicle(values):
     v = ptable.defaults()
     v.update(values or {})
-    return v, v["r"] * v["m"] * v["g"] / 4
+    return v, max_motor_thrust(SimpleNamespace(**v))
 
 
 def _rhs(x, u, m, g, pl: _Plane):

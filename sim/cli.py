@@ -139,10 +139,11 @@ def _cmd_robustness(args: argparse.Namespace) -> int:
 
     outcomes = robustness.study(n=args.n, seed=args.seed, duration=args.duration,
                                 tolerance=args.tolerance, params=sets, workers=args.workers,
-                                progress=bar)
+                                progress=bar, estimator=args.estimator)
     summ = robustness.summarize(outcomes)
     out.mkdir(parents=True, exist_ok=True)
-    data = output._clean({"parameters": sets, "n": args.n, "seed": args.seed,
+    data = output._clean({"parameters": sets, "estimator": args.estimator, "n": args.n,
+                          "seed": args.seed,
                           "duration": args.duration, "tolerance": args.tolerance,
                           "summary": summ, "outcomes": [asdict(o) for o in outcomes]})
     (out / "robustness.json").write_text(json.dumps(data, indent=1) + "\n")
@@ -263,6 +264,8 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="override a parameter (repeatable)")
     r.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    r.add_argument("--estimator", action="store_true",
+                   help="fly with the sensors and the MRP-EKF in the loop (attitude_source=1)")
     r.add_argument("--out", default="runs/robustness", metavar="DIR",
                    help="output folder (default: runs/robustness)")
     r.set_defaults(func=_cmd_robustness)

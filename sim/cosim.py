@@ -12,12 +12,15 @@ or Ctrl-C.
 from __future__ import annotations
 
 import ctypes
+import math
 import difflib
+import shutil
+import weakref
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 import numpy as np
-from fmpy import extract, read_model_description
+from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
@@ -38,6 +41,9 @@ class _Model:
         self.path = path
         self.md = read_model_description(str(path))
         self.unzipdir = extract(str(path))
+        # the extracted copy is removed with this object (a rebuilt FMU replaces it
+        # in the cache) or at interpreter exit
+        weakref.finalize(self, shutil.rmtree, self.unzipdir, True)
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.identifier = self.md.coSimulation.modelIdentifier
 
@@ -84,8 +90,8 @@ class CoSimulation:
         self.messages: list[tuple[str, str, str]] = []  # (status, category, text)
         self._callbacks = fmi2CallbackFunctions()
         self._callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_calloc)
-        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(_free)
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         try:  # fmpy's proxy formats the C variadic message for Python
             from fmpy.logging import addLoggerProxy
             addLoggerProxy(ctypes.byref(self._callbacks))
@@ -96,7 +102,13 @@ class CoSimulation:
                               instanceName=instance_name)
         self._instantiated = False
         self._initialized = False
-        self._fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        try:
+            self._fmu.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        except Exception:
+            self._fmu.freeLibrary()
+            errors = [m for st, _, m in self.messages if st in ("error", "fatal")]
+            raise FMUError(f"fmi2Instantiate of {fmu} failed: "
+                           f"{errors[-1] if errors else 'no message from the FMU'}") from None
         self._instantiated = True
         comp = self._fmu.component
         dll = self._fmu.dll
@@ -150,7 +162,7 @@ class CoSimulation:
             v = self.variable(name)
             try:
                 if v.type == "Integer":
-                    if float(value) != int(value):
+                    if not math.isfinite(float(value)) or float(value) != int(value):
                         raise ValueError(f"{name} must be an integer, got {value}")
                     self._fmu.setInteger([v.valueReference], [int(value)])
                 elif v.type == "Real":
@@ -215,17 +227,3 @@ class CoSimulation:
 
     def __exit__(self, *exc) -> None:
         self.close()
-
-
-_libc = ctypes.CDLL(None)
-_libc.calloc.restype = ctypes.c_void_p
-_libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
-_libc.free.argtypes = [ctypes.c_void_p]
-
-
-def _calloc(n, size):
-    return _libc.calloc(n, size)
-
-
-def _free(ptr):
-    _libc.free(ptr)

@@ -34,10 +34,10 @@ from typing import Mapping
 import numpy as np
 
 from model import params
-
-NX = 6
-#: Section III: the shadow of the measurement is tried when |sigma_meas| > 1/3
-AMBIGUITY_NORM = 1.0 / 3.0
+#: the filter state dimension; Section III's rule tries the shadow of the
+#: measurement when |sigma_meas| > AMBIGUITY_NORM (both from the model)
+from model.ekf import NXA as NX
+from model.estimator import AMBIGUITY_NORM
 
 
 # --------------------------------------------------------------------------
@@ -316,35 +316,26 @@ class MrpEkf:
             self._btaud[:] = tau_d
             self._bhave[0] = 1.0 if have else 0.0
             self._bTs[0] = Ts
-            x_before = self._bx.copy()
             self._step_c.run()
-            xn, Pn, xp, Pp, y, nis, sh = self._step_c.outputs
-            if not math.isfinite(float(xn.sum()) + float(Pn.sum())):  # any NaN/inf
-                raise FloatingPointError(
-                    f"MRP-EKF step gave a non-finite estimate (inputs: tau={np.asarray(tau)}, "
-                    f"tau_d={np.asarray(tau_d)}, z={np.asarray(z)}, have_attitude={have}, "
-                    f"Ts={Ts}); the state before it was x={x_before}")
-            self._bx[:] = xn
-            self._bP[:] = Pn
-            self._diag = (xp, Pp, y, nis, sh)
-            return xn.copy()
-        zb = self._z
-        zb[:] = z
-        if not have:
-            zb[0:3] = 0.0
-        r = reference_step(self.x, self.P, tau, tau_d, zb, 1.0 if have else 0.0,
-                           self.p, Ts, self._jac, self.use_rule)
-        xn, Pn, xp, Pp, y = r["x_next"], r["P_next"], r["x_prior"], r["P_prior"], \
-            r["residual"]
-        nis, sh = r["nis"], bool(r["meas_shadow"])
+            xn, Pn, *diag = self._step_c.outputs   # x_prior, P_prior, residual, nis, shadow
+        else:
+            zb = self._z
+            zb[:] = z
+            if not have:
+                zb[0:3] = 0.0
+            r = reference_step(self.x, self.P, tau, tau_d, zb, 1.0 if have else 0.0,
+                               self.p, Ts, self._jac, self.use_rule)
+            xn, Pn = r["x_next"], r["P_next"].reshape(-1, order="F")
+            diag = [r["x_prior"], r["P_prior"].reshape(-1, order="F"), r["residual"],
+                    np.array([r["nis"]]), np.array([r["meas_shadow"]])]
         if not math.isfinite(float(xn.sum()) + float(Pn.sum())):  # any NaN/inf
             raise FloatingPointError(
                 f"MRP-EKF step gave a non-finite estimate (inputs: tau={np.asarray(tau)}, "
                 f"tau_d={np.asarray(tau_d)}, z={np.asarray(z)}, have_attitude={have}, "
-                f"Ts={Ts}); the state before it was x={self.x}")
-        self.x, self.P = xn, Pn
-        self._diag = (xp.reshape(-1, order="F"), Pp.reshape(-1, order="F"), y,
-                      np.array([nis]), np.array([1.0 if sh else 0.0]))
+                f"Ts={Ts}); the state before it was x={self._bx}")
+        self._bx[:] = xn
+        self._bP[:] = Pn
+        self._diag = tuple(diag)
         return xn.copy()
 
 

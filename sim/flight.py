@@ -166,7 +166,7 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
     i_p = OUTPUT_NAMES.index("p_x")
     nr = len(closed_loop.REFERENCE)
     if with_estimator:
-        from .ekf import FusedEstimator, MrpEkf
+        from .ekf import NX, FusedEstimator, MrpEkf
         from .sensors import Sensors
         sensors = Sensors(n_steps=n + 1, rate=rate, seed=seed, values=values)
         have = sensors.have_attitude
@@ -204,7 +204,7 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
                     meas[k] = fused.z
                     if not have[k]:
                         meas[k, 0:3] = np.nan
-                    ekf_var[k] = fused.P_flat[::7]
+                    ekf_var[k] = fused.P_flat[::NX + 1]  # the diagonal (column-major)
                 else:
                     z, have_att = sensors.measure(k, y[i_sig:i_sig + 3], y[i_om:i_om + 3])
                     b = perf()
@@ -242,5 +242,9 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         finally:
             bar.close()
     ekf_std[:] = np.sqrt(ekf_var)
+    last = log.n_done - 1
+    if log.stopped is None and not np.all(np.isfinite(inputs[last, nr:nr + 6])):
+        # every other row's estimate went through the FMU's input check
+        log.stopped = f"the attitude estimate is not finite at t = {t[last]:.6g} s"
     wall["total"] = perf() - t_start
     return log

@@ -16,14 +16,18 @@ Definitions (all from the logged communication points):
   angle of the EKF estimate and of the raw measurement against the truth;
 * ``saturation_fraction``: share of steps with at least one motor at 0 or at
   ``r m g / 4`` (with limits on);
-* ``F_min``/``F_max``: extreme commanded motor thrusts, N.
+* ``F_min``/``F_max``: extreme applied motor thrusts (the FMU outputs ``F_*``,
+  after limits), N.
 """
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 from scipy.spatial.transform import Rotation
+
+from model.plant import max_motor_thrust
 
 UPRIGHT_DEG = 5.0
 UPRIGHT_RATE = 1.0  # rad/s
@@ -71,7 +75,7 @@ def compute(log) -> dict:
     rec = c("recovery")[1:]
     z = p[:, 2]
     F = np.column_stack([c(f"F_{i}") for i in "1234"])[1:]
-    F_max = v["r"] * v["m"] * v["g"] / 4
+    F_max = max_motor_thrust(SimpleNamespace(**v))
     sat = np.any((F <= 1e-9) | (F >= F_max * (1 - 1e-9)), axis=1) if v["use_motor_limits"] else \
         np.zeros(len(F), bool)
     d = np.column_stack([c(n) for n in ("d_x", "d_y", "d_z")])

@@ -14,14 +14,13 @@ from __future__ import annotations
 import math
 import os
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from . import flight, scenarios
-
-UPRIGHT_DEG = 5.0
+from .metrics import UPRIGHT_DEG
 SETPOINT = (0.0, 0.0, 10.0)
 
 
@@ -73,21 +72,22 @@ class Outcome:
     nan: bool
 
 
-def _hover_scenario(sigma0, omega0, duration, params) -> scenarios.Scenario:
+def _hover_scenario(sigma0, omega0, duration, params, estimator=False) -> scenarios.Scenario:
     start = {"p_x": SETPOINT[0], "p_y": SETPOINT[1], "p_z": SETPOINT[2]}
     start.update({f"sigma_{i + 1}": float(sigma0[i]) for i in range(3)})
     start.update({f"omega_{i + 1}": float(omega0[i]) for i in range(3)})
     return scenarios.Scenario(
         name="robustness", description="hover from an arbitrary attitude",
-        params={"attitude_source": 0, **params}, start=start, reference="hover",
+        params={"attitude_source": 1 if estimator else 0, **params}, start=start,
+        reference="hover",
         reference_args=dict(zip("xyz", SETPOINT)), disturbance="none",
         duration=duration, transient=duration)
 
 
 def run_one(args) -> Outcome:
-    sigma0, omega0, label, duration, tolerance, params = args
-    sc = _hover_scenario(sigma0, omega0, duration, params)
-    log = flight.fly(sc, with_estimator=False)
+    sigma0, omega0, label, duration, tolerance, params, estimator, seed = args
+    sc = _hover_scenario(sigma0, omega0, duration, params, estimator)
+    log = flight.fly(sc, with_estimator=estimator, seed=seed)
     c = log.column
     t = c("t")
     p = np.column_stack([c("p_x"), c("p_y"), c("p_z")])
@@ -123,12 +123,16 @@ def run_one(args) -> Outcome:
 
 def study(n: int = 500, seed: int = 0, duration: float = 10.0, tolerance: float = 0.05,
           params: dict | None = None, workers: int | None = None,
-          max_spin: float = 2 * math.pi, progress=None) -> list[Outcome]:
-    """Fly ``n`` starts (in ``workers`` processes) and return their outcomes."""
+          max_spin: float = 2 * math.pi, progress=None,
+          estimator: bool = False) -> list[Outcome]:
+    """Fly ``n`` starts (in ``workers`` processes) and return their outcomes.
+
+    With ``estimator`` the sensors and the MRP-EKF fly in the loop
+    (``attitude_source = 1``; start i uses sensor seed ``seed + i``)."""
     from codegen import ensure_built
     ensure_built()  # once, before the workers start
-    jobs = [(s, w, lab, duration, tolerance, dict(params or {}))
-            for s, w, lab in sample_starts(n, seed, max_spin)]
+    jobs = [(s, w, lab, duration, tolerance, dict(params or {}), estimator, seed + i)
+            for i, (s, w, lab) in enumerate(sample_starts(n, seed, max_spin))]
     workers = workers or min(len(jobs), os.cpu_count() or 1)
     out: list[Outcome] = []
     if workers <= 1:

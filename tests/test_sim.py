@@ -232,6 +232,15 @@ def test_robustness_small_sample(tmp_path, capsys):
     assert labels[0] == "inverted about x, at rest"  # the special starts come first
 
 
+def test_robustness_with_the_estimator_in_the_loop():
+    from sim import robustness
+    out = robustness.study(n=4, duration=3.0, workers=1, estimator=True,
+                           params={"use_motor_limits": 1, "controller_variant": 1})
+    assert [o.label for o in out] == [s[2] for s in robustness.special_starts()[:4]]
+    assert all(o.success for o in out), [o.reason for o in out]
+    assert not any(o.nan for o in out)
+
+
 # --------------------------------------------------------------- master loop
 def test_cosim_names_and_errors():
     with CoSimulation(BUILD / "Quadrotor.fmu") as sim:

@@ -60,6 +60,15 @@ int fmu_first_nonfinite(const double *v, int n) {
     return -1;
 }
 
+int fmu_nonfinite(Instance *inst, const char *what, double t, const double *v, int n,
+                  const char *const names[]) {
+    int bad = fmu_first_nonfinite(v, n);
+    if (bad < 0) return 0;
+    fmu_log(inst, fmi2Error, "logStatusError", "%s: %s = %g is not finite at t = %g", what,
+            names[bad], v[bad], t);
+    return 1;
+}
+
 /* Check the state machine; log "illegal call sequence" otherwise. */
 static int allowed(Instance *inst, const char *fn, int mask) {
     if (!inst) return 0;
@@ -274,6 +283,7 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     CHECK("fmi2GetBoolean", MASK_GET);
     (void)value;
     if (nvr == 0) return fmi2OK;
+    if (!vr) return fmi2Error;
     return check_vr(inst, "fmi2GetBoolean", vr[0], 0) ? fmi2OK : fmi2Error;
 }
 
@@ -282,6 +292,7 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
     CHECK("fmi2GetString", MASK_GET);
     (void)value;
     if (nvr == 0) return fmi2OK;
+    if (!vr) return fmi2Error;
     return check_vr(inst, "fmi2GetString", vr[0], 0) ? fmi2OK : fmi2Error;
 }
 
@@ -366,6 +377,7 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     CHECK("fmi2SetBoolean", MASK_SET_INPUT);
     (void)value;
     if (nvr == 0) return fmi2OK;
+    if (!vr) return fmi2Error;
     return check_vr(inst, "fmi2SetBoolean", vr[0], 0) ? fmi2OK : fmi2Error;
 }
 
@@ -374,6 +386,7 @@ fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
     CHECK("fmi2SetString", MASK_SET_INPUT);
     (void)value;
     if (nvr == 0) return fmi2OK;
+    if (!vr) return fmi2Error;
     return check_vr(inst, "fmi2SetString", vr[0], 0) ? fmi2OK : fmi2Error;
 }
 
@@ -426,6 +439,12 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
     CHECK("fmi2GetDirectionalDerivative",
           STATE_INIT_MODE | STATE_EVENT_MODE | STATE_CONT_TIME | STATE_STEP_COMPLETE |
               STATE_TERMINATED | STATE_ERROR);
+    if ((nKnown > 0 && (!vKnown_ref || !dvKnown)) ||
+        (nUnknown > 0 && (!vUnknown_ref || !dvUnknown))) {
+        fmu_log(inst, fmi2Error, "logStatusError",
+                "fmi2GetDirectionalDerivative: NULL array with a non-zero count");
+        return fmi2Error;
+    }
     for (i = 0; i < nKnown; i++) {
         const VarInfo *v;
         if (!check_vr(inst, "fmi2GetDirectionalDerivative", vKnown_ref[i], N_REAL_VARS))
@@ -501,7 +520,9 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean noSetFMUStat
 }
 
 fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time) {
-    CHECK("fmi2SetTime", STATE_INSTANTIATED | STATE_INIT_MODE | STATE_EVENT_MODE | STATE_CONT_TIME);
+    /* FMI 2.0 (Model Exchange only): Event Mode and Continuous-Time Mode; this
+     * also keeps a Co-Simulation instance from moving its clock */
+    CHECK("fmi2SetTime", STATE_EVENT_MODE | STATE_CONT_TIME);
     if (!isfinite(time)) {
         fmu_log(inst, fmi2Error, "logStatusError", "fmi2SetTime: time = %g is not finite", time);
         return fmi2Error;

@@ -75,6 +75,10 @@ void fmu_log(Instance *inst, fmi2Status status, const char *category, const char
 
 /* Index of the first non-finite entry of v[0..n), or -1. */
 int fmu_first_nonfinite(const double *v, int n);
+/* If v[0..n) has a non-finite entry: log the first (named by names[]) as the
+ * failure of `what` at time t and return 1; else return 0. */
+int fmu_nonfinite(Instance *inst, const char *what, double t, const double *v, int n,
+                  const char *const names[]);
 
 /* ---- hooks a model implements (return 0 on success; on failure log why) -- */
 

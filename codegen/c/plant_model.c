@@ -13,14 +13,6 @@
 static const char *const STATE_NAMES[MODEL_NX] = STATE_NAME_LIST;
 
 /* Log the first non-finite entry of v (named by names) and return 1. */
-static int nonfinite(Instance *inst, const char *what, double t, const double *v, int n,
-                     const char *const names[]) {
-    int bad = fmu_first_nonfinite(v, n);
-    if (bad < 0) return 0;
-    fmu_log(inst, fmi2Error, "logStatusError", "%s: %s = %g is not finite at t = %g", what,
-            names[bad], v[bad], t);
-    return 1;
-}
 
 static int ode(const Instance *inst, const double *x, double *xdot) {
     const double *arg[MRPQUAD_PLANT_ODE_SZ_ARG] = {x, inst->u, inst->p};
@@ -33,13 +25,14 @@ static int ode(const Instance *inst, const double *x, double *xdot) {
 void model_set_defaults(Instance *inst) { (void)inst; }
 
 int model_initialize(Instance *inst) {
-    return nonfinite(inst, "fmi2ExitInitializationMode", inst->time, inst->x, MODEL_NX, STATE_NAMES);
+    return fmu_nonfinite(inst, "fmi2ExitInitializationMode", inst->time, inst->x, MODEL_NX,
+                         STATE_NAMES);
 }
 
 int model_derivatives(Instance *inst, double *xdot) {
     static const char *const der_names[MODEL_NX] = DERIVATIVE_NAME_LIST;
     if (ode(inst, inst->x, xdot) != 0) return 1;
-    return nonfinite(inst, "derivatives", inst->time, xdot, MODEL_NX, der_names);
+    return fmu_nonfinite(inst, "derivatives", inst->time, xdot, MODEL_NX, der_names);
 }
 
 int model_jvp(Instance *inst, const double *dx, const double *du, double *dxdot) {
@@ -49,7 +42,8 @@ int model_jvp(Instance *inst, const double *dx, const double *du, double *dxdot)
     int iw[MRPQUAD_PLANT_ODE_JVP_SZ_IW + 1];
     double w[MRPQUAD_PLANT_ODE_JVP_SZ_W + 1];
     if (mrpquad_plant_ode_jvp(arg, res, iw, w, 0) != 0) return 1;
-    return nonfinite(inst, "fmi2GetDirectionalDerivative", inst->time, dxdot, MODEL_NX, der_names);
+    return fmu_nonfinite(inst, "fmi2GetDirectionalDerivative", inst->time, dxdot, MODEL_NX,
+                         der_names);
 }
 
 int model_do_step(Instance *inst, double t, double h) {
@@ -64,7 +58,8 @@ int model_do_step(Instance *inst, double t, double h) {
     for (j = 0; j < n; j++) {
         /* one RK4 substep with the inputs held, then the MRP shadow switch */
         if (mrpquad_plant_step(arg, res, iw, w, 0) != 0) return 1;
-        if (nonfinite(inst, "fmi2DoStep", t + (j + 1) * hs, xn, MODEL_NX, STATE_NAMES)) return 1;
+        if (fmu_nonfinite(inst, "fmi2DoStep", t + (j + 1) * hs, xn, MODEL_NX, STATE_NAMES))
+            return 1;
         for (i = 0; i < MODEL_NX; i++) inst->x[i] = xn[i];
     }
     return 0;

@@ -19,26 +19,18 @@
 #include "mrpquad_plant.h"
 #include "mrpquad_sizes.h"
 
-#define N_PLANT_U 10 /* F_1..F_4, d_x..d_z, tau_d_1..3 */
+/* N_MOTORS, N_DISTURBANCES and N_PLANT_U (= their sum: the plant input
+ * [F_1..F_4, d_x..d_z, tau_d_1..3]) come from config.h, rendered from model/. */
 
 static const char *const STATE_NAMES[MODEL_NX] = STATE_NAME_LIST;
 static const char *const OUTPUT_NAMES[MODEL_NY] = OUTPUT_NAME_LIST;
 static const char *const Z_NAMES[MODEL_NZ] = Z_NAME_LIST;
 
-static int nonfinite(Instance *inst, const char *what, double t, const double *v, int n,
-                     const char *const *names) {
-    int bad = fmu_first_nonfinite(v, n);
-    if (bad < 0) return 0;
-    fmu_log(inst, fmi2Error, "logStatusError", "%s: %s = %g is not finite at t = %g", what,
-            names[bad], v[bad], t);
-    return 1;
-}
-
 void model_set_defaults(Instance *inst) { (void)inst; }
 
 int model_initialize(Instance *inst) {
     const double margin = inst->p[P_G] - inst->p[P_LAMBDA_1] - inst->p[P_LAMBDA_2];
-    if (nonfinite(inst, "fmi2ExitInitializationMode", inst->time, inst->x, MODEL_NX,
+    if (fmu_nonfinite(inst, "fmi2ExitInitializationMode", inst->time, inst->x, MODEL_NX,
                   STATE_NAMES))
         return 1;
     if (!(margin > 0))
@@ -68,7 +60,7 @@ int model_jvp(Instance *inst, const double *dx, const double *du, double *dxdot)
 int model_do_step(Instance *inst, double t, double h) {
     const int n = (int)inst->p[P_N_SUBSTEPS];
     const double hs = h / n;
-    double F[4], zn[MODEL_NZ], y[MODEL_NY], up[N_PLANT_U], xn[MODEL_NX];
+    double F[N_MOTORS], zn[MODEL_NZ], y[MODEL_NY], up[N_PLANT_U], xn[MODEL_NX];
     int j;
     { /* 1. controller sample */
         const double *arg[MRPQUAD_CONTROL_SAMPLE_SZ_ARG] = {inst->z, inst->x, inst->u, inst->p,
@@ -77,13 +69,13 @@ int model_do_step(Instance *inst, double t, double h) {
         int iw[MRPQUAD_CONTROL_SAMPLE_SZ_IW + 1];
         double w[MRPQUAD_CONTROL_SAMPLE_SZ_W + 1];
         if (mrpquad_control_sample(arg, res, iw, w, 0) != 0) return 1;
-        if (nonfinite(inst, "fmi2DoStep (controller)", t, y, MODEL_NY, OUTPUT_NAMES) ||
-            nonfinite(inst, "fmi2DoStep (controller)", t, zn, MODEL_NZ, Z_NAMES))
+        if (fmu_nonfinite(inst, "fmi2DoStep (controller)", t, y, MODEL_NY, OUTPUT_NAMES) ||
+            fmu_nonfinite(inst, "fmi2DoStep (controller)", t, zn, MODEL_NZ, Z_NAMES))
             return 1;
     }
     /* 2. plant with the thrusts held; disturbances d_x..tau_d_3 are contiguous */
     memcpy(up, F, sizeof F);
-    memcpy(up + 4, &inst->u[U_D_X], 6 * sizeof(double));
+    memcpy(up + N_MOTORS, &inst->u[U_D_X], N_DISTURBANCES * sizeof(double));
     {
         const double *arg[MRPQUAD_PLANT_STEP_SZ_ARG] = {inst->x, up, inst->p, &hs};
         double *res[MRPQUAD_PLANT_STEP_SZ_RES] = {xn};
@@ -91,7 +83,7 @@ int model_do_step(Instance *inst, double t, double h) {
         double w[MRPQUAD_PLANT_STEP_SZ_W + 1];
         for (j = 0; j < n; j++) {
             if (mrpquad_plant_step(arg, res, iw, w, 0) != 0) return 1;
-            if (nonfinite(inst, "fmi2DoStep", t + (j + 1) * hs, xn, MODEL_NX, STATE_NAMES))
+            if (fmu_nonfinite(inst, "fmi2DoStep", t + (j + 1) * hs, xn, MODEL_NX, STATE_NAMES))
                 return 1;
             memcpy(inst->x, xn, sizeof xn);
         }

@@ -2,7 +2,7 @@
 #ifndef MRPQUAD_CONFIG_H
 #define MRPQUAD_CONFIG_H
 #define MODEL_IDENTIFIER "Quadrotor"
-#define MODEL_GUID "{866df287-a2aa-5793-93a0-5151b5b4b0aa}"
+#define MODEL_GUID "{fd5d9f30-5d71-5028-a104-70996f4e9f29}"
 #define MODEL_HAS_ME 0
 #define MODEL_NX 12
 #define MODEL_NU 21
@@ -96,4 +96,7 @@
 #define U_TAU_D_3 20
 #define STATE_NAME_LIST {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3"}
 #define DERIVATIVE_NAME_LIST {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)"}
+#define N_MOTORS 4
+#define N_DISTURBANCES 6
+#define N_PLANT_U 10
 #endif

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Quadrotor"
-  guid="{866df287-a2aa-5793-93a0-5151b5b4b0aa}"
+  guid="{fd5d9f30-5d71-5028-a104-70996f4e9f29}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); controller sampled once per communication step, plant by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"

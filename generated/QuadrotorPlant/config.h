@@ -2,7 +2,7 @@
 #ifndef MRPQUAD_CONFIG_H
 #define MRPQUAD_CONFIG_H
 #define MODEL_IDENTIFIER "QuadrotorPlant"
-#define MODEL_GUID "{705eb0fa-0ff4-5100-a1b3-a01506767eec}"
+#define MODEL_GUID "{014c4f72-5124-5d9f-aafb-3f941d6923a4}"
 #define MODEL_HAS_ME 1
 #define MODEL_NX 12
 #define MODEL_NU 10

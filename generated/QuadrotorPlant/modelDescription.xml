@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="QuadrotorPlant"
-  guid="{705eb0fa-0ff4-5100-a1b3-a01506767eec}"
+  guid="{014c4f72-5124-5d9f-aafb-3f941d6923a4}"
   description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"

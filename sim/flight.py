@@ -173,6 +173,8 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         if not fused_estimator:
             ekf = MrpEkf(values=values)
     ekf_var = np.full((n + 1, 6), np.nan)
+    # the input rows in FMU order with the estimate columns left to the estimator
+    ref_dist = np.column_stack([ref, np.full((n + 1, 6), np.nan), dist])
     bar = _Progress(n, f"flying {scenario.name}", progress)
     perf = time.perf_counter
     t_start = perf()
@@ -192,6 +194,7 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         try:
             for k in range(n + 1):
                 a = perf()
+                vals[:] = ref_dist[k]  # reference and disturbance; the estimate follows
                 if not with_estimator:
                     est[:] = y[i_sig:i_sig + 6]  # sigma_1..3, omega_1..3 are adjacent
                     b = c = perf()
@@ -201,9 +204,7 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
                     else:
                         fused.sample(k, h)
                     b = c = perf()
-                    meas[k] = fused.z
-                    if not have[k]:
-                        meas[k, 0:3] = np.nan
+                    meas[k] = fused.z  # sigma_meas blanked where none was due, below
                     ekf_var[k] = fused.P_flat[::NX + 1]  # the diagonal (column-major)
                 else:
                     z, have_att = sensors.measure(k, y[i_sig:i_sig + 3], y[i_om:i_om + 3])
@@ -216,8 +217,6 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
                     c = perf()
                     meas[k] = z
                     ekf_var[k] = ekf.std ** 2
-                vals[:nr] = ref[k]
-                vals[nr + 6:] = dist[k]
                 inputs[k] = vals
                 d = perf()
                 if "estimator" in wall:
@@ -242,6 +241,8 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         finally:
             bar.close()
     ekf_std[:] = np.sqrt(ekf_var)
+    if with_estimator and fused_estimator:
+        meas[~have, 0:3] = np.nan  # no attitude solution at those samples
     last = log.n_done - 1
     if log.stopped is None and not np.all(np.isfinite(inputs[last, nr:nr + 6])):
         # every other row's estimate went through the FMU's input check

@@ -347,18 +347,32 @@ def defaults() -> dict[str, float]:
     return {p.name: p.default for p in PARAMS}
 
 
-def vector(overrides: Mapping[str, float] | None = None) -> list[float]:
-    """The numeric parameter vector, defaults updated by ``overrides``.
+class UnknownParameter(KeyError, ValueError):
+    """A name that is not in the table (a ``KeyError`` and a ``ValueError``)."""
 
-    Unknown names and out-of-range values raise ``ValueError``.
-    """
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+def resolved(*sources: Mapping[str, float] | None) -> dict[str, float]:
+    """Every parameter by name: the defaults, updated by each of ``sources`` in
+    turn.  An unknown name raises :class:`UnknownParameter`, a value outside
+    its bound ``ValueError``; both messages name the parameter."""
     values = defaults()
-    for name, value in (overrides or {}).items():
-        if name not in BY_NAME:
-            raise ValueError(f"unknown parameter {name!r}; known: {', '.join(NAMES)}")
-        BY_NAME[name].check(float(value))
-        values[name] = float(value)
-    return [float(values[n]) for n in NAMES]
+    for source in sources:
+        for name, value in (source or {}).items():
+            if name not in BY_NAME:
+                raise UnknownParameter(f"unknown parameter {name!r} (see `mrpquad params`)")
+            BY_NAME[name].check(float(value))
+            values[name] = float(value)
+    return values
+
+
+def vector(overrides: Mapping[str, float] | None = None) -> list[float]:
+    """The numeric parameter vector, defaults updated by ``overrides``
+    (checked as by :func:`resolved`)."""
+    values = resolved(overrides)
+    return [values[n] for n in NAMES]
 
 
 class Symbols:

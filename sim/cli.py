@@ -45,6 +45,17 @@ def _parse_sets(items: list[str]) -> dict[str, float]:
     return out
 
 
+def _check_sets(resolve, *args):
+    """``resolve(*args)``, with an unknown or out-of-bound parameter as a usage error."""
+    from model.params import UnknownParameter
+    try:
+        return resolve(*args)
+    except UnknownParameter as exc:
+        raise UsageError(str(exc)) from None
+    except ValueError as exc:
+        raise UsageError(f"--set: {exc}") from None
+
+
 def _cmd_scenarios(args: argparse.Namespace) -> int:
     from sim import scenarios
     for s in scenarios.SCENARIOS.values():
@@ -64,12 +75,7 @@ def _cmd_fly(args: argparse.Namespace) -> int:
     except KeyError as exc:
         raise UsageError(str(exc.args[0])) from None
     sets = _parse_sets(args.set)
-    try:
-        values = flight.resolve_values(sc, sets)
-    except KeyError as exc:
-        raise UsageError(str(exc.args[0])) from None
-    except ValueError as exc:
-        raise UsageError(f"--set: {exc}") from None
+    values = _check_sets(flight.resolve_values, sc, sets)
     for name, v in (("--duration", args.duration), ("--rate", args.rate)):
         if v is not None and not v > 0:
             raise UsageError(f"{name} = {v:g} violates {name[2:]} > 0")
@@ -115,13 +121,7 @@ def _cmd_robustness(args: argparse.Namespace) -> int:
     from sim import output, robustness
     from model import params as ptable
     sets = _parse_sets(args.set)
-    for name, value in sets.items():
-        if name not in ptable.BY_NAME:
-            raise UsageError(f"unknown parameter {name!r} (see `mrpquad params`)")
-        try:
-            ptable.BY_NAME[name].check(value)
-        except ValueError as exc:
-            raise UsageError(f"--set: {exc}") from None
+    _check_sets(ptable.resolved, sets)
     if args.n < 1:
         raise UsageError(f"--n = {args.n} violates n >= 1")
     out = Path(args.out)
@@ -142,7 +142,7 @@ def _cmd_robustness(args: argparse.Namespace) -> int:
                                 progress=bar, estimator=args.estimator)
     summ = robustness.summarize(outcomes)
     out.mkdir(parents=True, exist_ok=True)
-    data = output._clean({"parameters": sets, "estimator": args.estimator, "n": args.n,
+    data = output.json_safe({"parameters": sets, "estimator": args.estimator, "n": args.n,
                           "seed": args.seed,
                           "duration": args.duration, "tolerance": args.tolerance,
                           "summary": summ, "outcomes": [asdict(o) for o in outcomes]})

@@ -86,15 +86,8 @@ class FlightLog:
 
 def resolve_values(scenario: scenarios.Scenario, overrides: dict | None = None) -> dict:
     """Table defaults, then the scenario's values, then ``overrides``; each
-    checked against its bound (``ValueError`` names the parameter)."""
-    values = ptable.defaults()
-    for source in (scenario.params, overrides or {}):
-        for name, value in source.items():
-            if name not in ptable.BY_NAME:
-                raise KeyError(f"unknown parameter {name!r} (see `mrpquad params`)")
-            ptable.BY_NAME[name].check(float(value))
-            values[name] = float(value)
-    return values
+    checked against its bound (:func:`model.params.resolved`)."""
+    return ptable.resolved(scenario.params, overrides)
 
 
 class _Progress:

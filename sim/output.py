@@ -39,12 +39,12 @@ def check_writable(out: Path) -> None:
     probe.close()
 
 
-def _clean(x):
+def json_safe(x):
     """JSON-safe: NaN and infinities become null, numpy scalars plain numbers."""
     if isinstance(x, dict):
-        return {k: _clean(v) for k, v in x.items()}
+        return {k: json_safe(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
-        return [_clean(v) for v in x]
+        return [json_safe(v) for v in x]
     if isinstance(x, (np.floating, float)):
         x = float(x)
         return x if math.isfinite(x) else None
@@ -54,7 +54,7 @@ def _clean(x):
 
 
 def summary(log: FlightLog, metrics: dict, seed: int, rate: float) -> dict:
-    return _clean({
+    return json_safe({
         "scenario": asdict(log.scenario),
         "seed": seed,
         "rate_hz": rate,
@@ -78,7 +78,7 @@ def write_run(out: Path, log: FlightLog, metrics: dict, seed: int, rate: float,
                    header=",".join(CSV_COLUMNS), comments="")
         data = summary(log, metrics, seed, rate)
         if companion is not None:
-            data["comparison"] = _clean({"scenario": companion[0].scenario.name,
+            data["comparison"] = json_safe({"scenario": companion[0].scenario.name,
                                          "what": "the same flight with use_recovery = 0",
                                          "metrics": companion[1],
                                          "stopped": companion[0].stopped})

@@ -104,10 +104,19 @@ def library_path(build: Path) -> Path:
     return build / ("libmrpquad" + fmpy.sharedLibraryExtension)
 
 
+#: hand-written C of libmrpquad beside the generated functions: the master loop
+#: of sim/fastloop.py (it drives an FMU through the standard's function types,
+#: codegen/c/fmi2/fmi2FunctionTypes.h)
+LIBRARY_C = ("flight_loop.c",)
+
+
 def build_library(gen: Path, build: Path) -> Path:
-    """Compile every generated function into ``build/libmrpquad.so``."""
+    """Compile every generated function and :data:`LIBRARY_C` into
+    ``build/libmrpquad.so``."""
+    from . import C_DIR
     out = library_path(build)
-    _compile(sorted((gen / "c").glob("mrpquad_*.c")), [gen / "c"], out, hidden=False)
+    sources = sorted((gen / "c").glob("mrpquad_*.c")) + [C_DIR / n for n in LIBRARY_C]
+    _compile(sources, [gen / "c", C_DIR / "fmi2"], out, hidden=False)
     return out
 
 

@@ -47,6 +47,13 @@ class CFunction:
         self._iw = (ctypes.c_int * max(meta["sz_iw"], 1))()
         self._w = (ctypes.c_double * max(meta["sz_w"], 1))()
 
+    def c_call_parts(self) -> tuple:
+        """``(function address, arg, res, iw, w)`` for C that calls this function
+        itself with the same work arrays (``sim/fastloop.py``)."""
+        addr = lambda x: ctypes.cast(x, ctypes.c_void_p).value  # noqa: E731
+        return (addr(self._fn), addr(self._arg), addr(self._res), addr(self._iw),
+                addr(self._w))
+
     @property
     def inputs(self) -> list[np.ndarray]:
         """The flat (column-major) input buffers that :meth:`run` reads."""
@@ -96,6 +103,17 @@ class CFunction:
 
 class CLibrary:
     """``build/libmrpquad.so`` with the manifest of its functions."""
+
+    _shared: "CLibrary | None" = None
+
+    @classmethod
+    def shared(cls) -> "CLibrary":
+        """One instance per process of the library of the build folder, checked
+        (:func:`codegen.ensure_built`) on first use only: for code that creates
+        many short-lived users of it, e.g. the flights of a campaign worker."""
+        if cls._shared is None:
+            cls._shared = cls()
+        return cls._shared
 
     def __init__(self, path: Path | None = None, manifest: Path | None = None) -> None:
         from . import ensure_built

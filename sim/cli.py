@@ -465,8 +465,14 @@ def _cmd_bench(args: argparse.Namespace) -> int:
           f"({n} steps) with the MRP-EKF in the loop, best of {args.repeat}")
     print(f"  start-up (build check, FMU load, warm-up): {startup:.2f} s (excluded)")
     print(f"  wall time {best['total']:.3f} s, real-time factor "
-          f"{args.duration / best['total']:.0f}x")
+          f"{args.duration / best['total']:.0f}x, {1e6 * best['total'] / n:.2f} us/step")
     _breakdown(best, n)
+    # the same flight with the loop in Python (the reference), timed by part
+    ref = min((flight.fly(sc, duration=args.duration, rate=args.rate, fast=False, **kw).wall
+               for _ in range(args.repeat)), key=lambda w: w["total"])
+    print(f"  with the loop in Python (the reference; the same numbers bit for bit): "
+          f"{ref['total']:.3f} s, {args.duration / ref['total']:.0f}x")
+    _breakdown(ref, n)
     # the same flight with sensors and EKF as separate calls, to time them apart
     sep = min((flight.fly(sc, duration=args.duration, rate=args.rate, estimator="separate",
                           **kw).wall for _ in range(args.repeat)),
@@ -478,12 +484,15 @@ def _cmd_bench(args: argparse.Namespace) -> int:
 
 
 def _breakdown(wall: dict, n: int) -> None:
-    what = {"fmu": "fmi2SetReal + fmi2DoStep + fmi2GetReal",
+    what = {"fast_loop": "steps 1..n: the master loop in C (sim/fastloop.py), one "
+                         "Python/C crossing per 1024 steps",
+            "fmu": "fmi2SetReal, fmi2GetReal, fmi2DoStep, fmi2GetReal (state)",
             "estimator": "sensors + MRP-EKF, one call of generated C",
             "sensors": "sensor model", "ekf": "MRP-EKF step",
             "logging": "inputs, log rows, checks, the Python loop",
             "setup": "FMU instance, initialisation, estimator (once)"}
-    parts = [p for p in what if p in wall]
+    # a part below 0.5 % of the flight is not shown (the C loop leaves step 0's parts)
+    parts = [p for p in what if p in wall and wall[p] >= 0.005 * wall["total"]]
     for part in parts:
         print(f"    {part:<9} {wall[part]:7.3f} s  {1e6 * wall[part] / n:6.2f} us/step  "
               f"{100 * wall[part] / wall['total']:5.1f} %  {what[part]}")

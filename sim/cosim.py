@@ -37,7 +37,7 @@ _WARNING = 1
 #: the FMI 2.0 functions an instance calls (all of them through :meth:`CoSimulation._call`)
 _FUNCTIONS = ("fmi2SetupExperiment", "fmi2EnterInitializationMode",
               "fmi2ExitInitializationMode", "fmi2SetReal", "fmi2GetReal", "fmi2SetInteger",
-              "fmi2DoStep", "fmi2Terminate")
+              "fmi2DoStep", "fmi2Terminate", "fmi2Reset")
 
 
 class FMUError(RuntimeError):
@@ -226,6 +226,14 @@ class CoSimulation:
 
     def step(self, t: float, h: float) -> None:
         self._call("fmi2DoStep", t, h, fmi2True)
+
+    def reset(self) -> None:
+        """``fmi2Reset``: back to the state right after instantiation (start
+        values and parameters at their defaults), to fly again without a new
+        instance; the messages of the earlier run are dropped."""
+        self._call("fmi2Reset")
+        self.messages.clear()
+        self._initialized = False
 
     # ---- teardown -------------------------------------------------------
     def close(self) -> None:

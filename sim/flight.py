@@ -253,12 +253,12 @@ class FusedEkf(Estimator):
 
     parts = ("estimator",)
 
-    def __init__(self, y, est, clock, *, sensors, values, h) -> None:
+    def __init__(self, y, est, clock, *, sensors, values, h, lib=None) -> None:
         from .ekf import NX, FusedEstimator
         super().__init__(y, est, clock)
         self.h = h
         self.f = FusedEstimator(sensors, y, {"sigma": _I_SIG, "omega": _I_OM, "tau": _I_TAU,
-                                             "tau_d": _I_TDH}, est, values=values)
+                                             "tau_d": _I_TDH}, est, values=values, lib=lib)
         self.z = self.f.z
         self._var = self.f.P_flat[::NX + 1]   # a view of the diagonal of column-major P
 
@@ -280,11 +280,11 @@ class SeparateEkf(Estimator):
 
     parts = ("sensors", "ekf")
 
-    def __init__(self, y, est, clock, *, sensors, values, h) -> None:
+    def __init__(self, y, est, clock, *, sensors, values, h, lib=None) -> None:
         from .ekf import MrpEkf
         super().__init__(y, est, clock)
         self.h, self.sensors = h, sensors
-        self.ekf = MrpEkf(values=values)
+        self.ekf = MrpEkf(values=values, lib=lib)
 
     def _measure(self, k: int) -> bool:
         z, have = self.sensors.measure(k, self.y[_I_SIG:_I_SIG + 3], self.y[_I_OM:_I_OM + 3])
@@ -312,11 +312,16 @@ ESTIMATORS = {"none": TrueAttitude, "fused": FusedEkf, "separate": SeparateEkf}
 
 
 # ----------------------------------------------------------------- the flight
+def divergence_message(p, t: float) -> str:
+    """Why a flight at position ``p`` at time ``t`` was stopped."""
+    return (f"flight diverged at t = {t:.3f} s: the vehicle is more than "
+            f"{DIVERGENCE_DISTANCE:g} m from the reference (p = {p})")
+
+
 def _check_divergence(p, p_d, t: float) -> None:
     e = p - p_d
     if not (e @ e <= DIVERGENCE_DISTANCE ** 2):  # also catches NaN
-        raise FlightDiverged(f"flight diverged at t = {t:.3f} s: the vehicle is more than "
-                             f"{DIVERGENCE_DISTANCE:g} m from the reference (p = {p})")
+        raise FlightDiverged(divergence_message(p, t))
 
 
 def default_log_every(steps: int) -> int:
@@ -353,7 +358,8 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         seed: int = 0, overrides: dict | None = None, progress: bool | str = False,
         fmu_path=None, with_estimator: bool = True, fused_estimator: bool = True, *,
         estimator: str | None = None, log_every: int | None = None,
-        allow_unstable_rate: bool = False) -> FlightLog:
+        allow_unstable_rate: bool = False, fast: bool = True, reuse_instance: bool = False,
+        deadline: float | None = None) -> FlightLog:
     """Fly ``scenario`` and return its log (also when it stopped early).
 
     Parameters
@@ -383,6 +389,17 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
     allow_unstable_rate : bool
         Fly even when ``h = 1/rate`` breaks a stability bound of the sampled
         controller (:func:`check_rate`); otherwise :class:`UnstableRate`.
+    fast : bool
+        Steps 1..n in C (:mod:`sim.fastloop`, ``"none"`` and ``"fused"``): the
+        same calls on the same buffers in the same order as the loop below,
+        which is the reference (``fast=False``), so the same numbers bit for
+        bit, with one Python/C crossing per block of steps.
+    reuse_instance : bool
+        Fly on this process's instance of the FMU, reset by ``fmi2Reset``,
+        instead of a new one (the campaign workers).
+    deadline : float, optional
+        A ``time.perf_counter()`` value: a flight still running then raises
+        :class:`sim.fastloop.FlightTimeout`.
     """
     from mrpquad.codegen import fmu_path as built_fmu
 
@@ -405,21 +422,29 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
     h = 1.0 / rate
     log = _Recorder.new_log(scenario, values, n, h, int(log_every))
     cls = ESTIMATORS[estimator]
-    clock = Clock(("setup", "fmu") + cls.parts + ("logging",))
+    fast = fast and estimator in ("none", "fused")
+    clock = Clock(("setup", "fmu") + cls.parts + ("logging",) + (("fast_loop",) if fast else ()))
     label = progress if isinstance(progress, str) else f"flying {scenario.name}"
     bar = Progress(n, label, unit="steps", enabled=bool(progress))
     sensors = None
+    lib = None
     if estimator != "none":
+        from mrpquad.codegen.clib import CLibrary
+
         from .sensors import Sensors
-        sensors = Sensors(n_steps=n + 1, rate=rate, seed=int(seed), values=values)
-    with CoSimulation(fmu_path or built_fmu("Quadrotor"), instance_name=scenario.name) as sim:
+        lib = CLibrary.shared()   # loaded and checked once per process
+        sensors = Sensors(n_steps=n + 1, rate=rate, seed=int(seed), values=values, lib=lib)
+    sim, close_after = _instance(fmu_path or built_fmu("Quadrotor"), scenario.name,
+                                 reuse_instance)
+    try:
         sim.initialize(params={k: v for k, v in values.items() if k in sim.parameter_names},
                        start={k: float(v) for k, v in scenario.start.items()})
         inp, out = sim.port(INPUT_NAMES), sim.port(OUTPUT_NAMES)
         states = sim.port(STATE_NAMES)   # reading these alone does not sample the controller
         y, vals = out.values, inp.values  # the ports' buffers; OUTPUT_NAMES begins with the state
         y[:_NX] = sim.get(states)
-        kw = {} if sensors is None else {"sensors": sensors, "values": values, "h": h}
+        kw = {} if sensors is None else {"sensors": sensors, "values": values, "h": h,
+                                         "lib": lib}
         est = cls(y, vals[_NR:_NR + 6], clock, **kw)
         rec = _Recorder(log, y, vals, est, sensors.every if sensors is not None else 0)
         rows = _InputRows(scenario, n, h)
@@ -431,6 +456,10 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
                 if k and (k % CHECK_EVERY == 0 or k == n):
                     _check_divergence(y[_I_P:_I_P + 3], vals[0:3], k * h)
                     bar.update(k)
+                    if deadline is not None and time.perf_counter() > deadline:
+                        from .fastloop import FlightTimeout
+                        raise FlightTimeout(f"the flight passed its time limit at t = "
+                                            f"{k * h:.6g} s (step {k} of {n})")
                 # y holds the state at t_k and, until the read below, the sample at
                 # t_{k-1}: the estimator propagates with its torque, applied over the step
                 if k:
@@ -451,15 +480,78 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
                 k += 1
                 log.steps = k
                 clock.lap("fmu")
+                if fast:   # steps 1..n in C
+                    k = _fast(sim, inp, out, states, est, rec, rows, sensors, log, n, h,
+                              deadline, bar)
+                    clock.lap("fast_loop")
+                    break
         except (FMUError, FlightDiverged) as exc:
             log.stopped = str(exc)
+            if hasattr(exc, "where"):   # from the C loop: where it stopped
+                k = _fast_stopped(rec, log, exc.where)
             rec.last_state(k)
         finally:
             bar.close()
             log.fmu_warnings = sim.warnings
+    finally:
+        if close_after:
+            sim.close()
     rec.finish()
     log.wall = dict(clock.wall, total=clock.total())
     return log
+
+
+def _fast(sim, inp, out, states, est, rec, rows, sensors, log, n, h, deadline, bar) -> int:
+    """Steps 1..n in C (:mod:`sim.fastloop`) after step 0 in Python; the log and
+    the recorder as the Python loop leaves them; returns the last step."""
+    from . import fastloop
+    if isinstance(est, TrueAttitude):
+        how = fastloop.true_attitude(_I_SIG, _NR, log.meas, log.ekf_std)
+    else:
+        how = fastloop.fused(est.f, sensors, log.meas, log.ekf_std, h)
+
+    def block(k):
+        rows.row(k)
+        return rows.start, rows.block
+    where = fastloop.run(sim, inp, out, states, n=n, h=h, rows=block, estimator=how,
+                         log_k=log.k, outputs=log.outputs, inputs=log.inputs, row=rec.row,
+                         i_p=_I_P, i_ref=0, check_every=CHECK_EVERY,
+                         max_distance=DIVERGENCE_DISTANCE, deadline=deadline,
+                         on_block=bar.update)
+    return _fast_stopped(rec, log, where)
+
+
+def _fast_stopped(rec, log, where: dict) -> int:
+    """The recorder and the log after the C loop ended at step ``where["k"]``."""
+    rec.row = log.n_done = where["row"]
+    rec.next = int(log.k[rec.row]) if rec.row < len(log.k) else -1
+    rec.sampled = where["sampled"]
+    log.steps = where["k"]
+    return where["k"]
+
+
+#: one instance of each FMU per process, reset (fmi2Reset) between the flights
+#: that ask for reuse (``fly(reuse_instance=True)``, the campaign workers)
+_INSTANCES: dict = {}
+
+
+def _instance(fmu_path, name: str, reuse: bool):
+    """``(CoSimulation, close_after)``; a reused instance is reset first."""
+    if not reuse:
+        return CoSimulation(fmu_path, instance_name=name), True
+    from pathlib import Path
+    path = Path(fmu_path).resolve()
+    key = (path, path.stat().st_mtime_ns)
+    sim = _INSTANCES.get(path)
+    if sim is not None and sim._pool_key == key:
+        sim.reset()
+        return sim, False
+    if sim is not None:  # the FMU was rebuilt: a new instance of the new binary
+        sim.close()
+    sim = CoSimulation(path, instance_name="mrpquad")
+    sim._pool_key = key
+    _INSTANCES[path] = sim
+    return sim, False
 
 
 _NR = len(closed_loop.REFERENCE)        # the reference inputs come first

@@ -91,6 +91,13 @@ class Sensors:
             return self._block[i]
         return self._draw(k)
 
+    def noise_block(self, k: int) -> tuple[int, np.ndarray]:
+        """``(start, block)``: the block of noise rows that holds step ``k``
+        (rows of :meth:`noise` from step ``start`` on), for code that reads
+        the rows itself (the C loop of :mod:`sim.fastloop`)."""
+        self.noise(k)
+        return self._block_start, self._block
+
     def _draw(self, k: int) -> np.ndarray:
         """Draw the block of rows that holds step ``k`` (restarting the stream
         when ``k`` lies before the current block)."""

@@ -379,70 +379,127 @@ def _format_values(values: dict, marked: set) -> list[str]:
     return lines + [line.rstrip()]
 
 
-def _cmd_robustness(args: argparse.Namespace) -> int:
-    import json
-    from dataclasses import asdict
+def _security(args: argparse.Namespace):
+    """``distributed`` security from the TLS options (None: dask's own config)."""
+    files = {"tls_ca_file": args.tls_ca_file, "tls_client_cert": args.tls_cert,
+             "tls_client_key": args.tls_key}
+    if not any(files.values()):
+        return None
+    for opt, path in zip(("--tls-ca-file", "--tls-cert", "--tls-key"), files.values()):
+        if path is not None and not Path(path).is_file():
+            raise UsageError(f"{opt} {path}: no such file")
+    if not (args.scheduler or "").startswith("tls://"):
+        raise UsageError("the --tls-* options need --scheduler tls://HOST:PORT")
+    from distributed.security import Security
+    return Security(**{k: v for k, v in files.items() if v}, require_encryption=True)
 
+
+def _cmd_campaign(args: argparse.Namespace) -> int:
+    """``mrpquad campaign`` (and ``mrpquad robustness``, its short name for so3)."""
     from mrpquad.model import params as ptable
-    from mrpquad.sim import output, robustness, runfolder
-    from mrpquad.sim.progress import Progress
-    from mrpquad.sim.provenance import versions
-    sets = _parse_sets(args.set)
-    study_params = robustness.study_parameters(sets, estimator=args.estimator)
-    values = _check_sets(ptable.resolved, study_params)
-    rate = args.rate if args.rate is not None else robustness.RATE
-    _check_flight(args, values, args.duration, rate)
-    out = _check_out(args.out)
-    _ensure_built()
-    defaults = ptable.defaults()
-    changed = {k for k, v in values.items() if v != defaults[k]}
-    print(f"robustness: {args.n} hover starts of {args.duration:g} s at {rate:g} Hz, "
-          f"{'sensors and EKF in the loop' if args.estimator else 'true attitude'}; "
-          f"parameters (* not the table's default):")
-    print("\n".join(_format_values(values, changed)))
-    sys.stdout.flush()
-    bar = Progress(args.n, f"robustness ({args.n} starts)", unit="flights")
+    from mrpquad.sim import campaign, flight, runfolder, spec as specmod, store
+    if args.list:
+        for name, path in specmod.campaigns().items():
+            s = specmod.load(name)
+            print(f"{name:<16} {s.description} ({s.n} draws x {len(s.variants)} variants; "
+                  f"{path})")
+        return 0
+    if not args.campaign:
+        raise UsageError("campaign: give NAME or SPEC.toml (see `mrpquad campaign --list`)")
     try:
-        outcomes = robustness.study(n=args.n, seed=args.seed, duration=args.duration,
-                                    tolerance=args.tolerance, params=sets,
-                                    workers=args.workers, progress=lambda k, n: bar.update(k),
-                                    estimator=args.estimator, rate=rate,
-                                    allow_unstable_rate=args.allow_unstable_rate)
-    finally:
-        bar.close()
-    warn = _Warnings("robustness", getattr(args, "rate_said", False))
-    warn.report([w for o in outcomes for w in o.fmu_warnings])
-    summ = robustness.summarize(outcomes)
-    title = (f"success over the attitude space ({summ['success_rate']:.1%} of {summ['n']}; "
-             + (", ".join(f"{k}={v:g}" for k, v in sets.items()) or "defaults") + ")")
-    data = output.json_safe({
-        "command": "robustness", "argv": args.argv, "versions": versions(),
-        "parameters": values, "parameters_set": sets, "parameter_units":
-        {p.name: p.unit for p in ptable.PARAMS}, "estimator": args.estimator, "n": args.n,
-        "seed": args.seed, "duration": args.duration, "rate_hz": rate,
-        "tolerance": args.tolerance, "summary": summ,
-        "fmu_warnings": sorted(warn.seen), "outcomes": [asdict(o) for o in outcomes]})
-    try:
-        with runfolder.staged(out, "robustness") as stage:
-            (stage / "robustness.json").write_text(json.dumps(data, indent=1) + "\n")
-            robustness.plot(outcomes, stage / "success.png", title)
-    except runfolder.OutFolderError as exc:
+        spec = specmod.load(args.campaign)
+        spec = specmod.with_overrides(spec, n=args.n, seed=args.seed, duration=args.duration,
+                                      rate=args.rate, tolerance=args.tolerance,
+                                      estimator=True if args.estimator else None,
+                                      allow_unstable_rate=(True if args.allow_unstable_rate
+                                                           else None),
+                                      sets=specmod.parse_set(args.set))
+    except specmod.SpecError as exc:
         raise UsageError(str(exc)) from None
-    from mrpquad.sim.flight import DIVERGENCE_DISTANCE
-    worst = summ["worst_height_lost"]
-    worst = (f"over {DIVERGENCE_DISTANCE:g} m (a flight diverged)"
-             if worst >= DIVERGENCE_DISTANCE or not math.isfinite(worst) else f"{worst:.3g} m")
-    print(f"success {summ['success_rate']:.1%} of {summ['n']} starts "
-          f"({summ['failures']} failures), worst height lost {worst} "
-          f"({summ['worst_height_lost_success']:.3g} m among successes), worst settling "
-          f"{summ['worst_settling_time']:.3g} s, NaN: {summ['any_nan']}")
-    for o in outcomes:
-        if not o.success:
-            print(f"  fail: sigma0={[round(v, 3) for v in o.sigma0]} "
-                  f"omega0={[round(v, 3) for v in o.omega0]} ({o.label}): {o.reason}")
-    print(f"wrote {out}/robustness.json and {out}/success.png in "
+    if args.workers is not None and args.scheduler:
+        raise UsageError("--workers starts a LocalCluster; with --scheduler the cluster's "
+                         "workers fly")
+    # every variant's values (its first draw) against the flight's bounds and the
+    # sampled controller's rate bound, as `mrpquad fly` checks them
+    used = {}
+    for i, v in enumerate(spec.variants):
+        sc = spec.flight(i).scenario
+        values = _check_sets(ptable.resolved, sc.params)
+        _check_flight(args, values, sc.duration, sc.rate)
+        used[v.label or "all flights"] = values
+    out = _check_out(Path("runs") / spec.name if args.out is None else args.out)
+    try:
+        kind = store.check_out_folder(out)
+        if kind == "campaign":
+            store.ResultStore(out, spec).check_resume()
+    except (store.FolderError, runfolder.OutFolderError) as exc:
+        raise UsageError(str(exc)) from None
+    security = _security(args)
+    if args.scheduler is None:
+        _ensure_built()   # once, here; the workers of a LocalCluster find it built
+    defaults = ptable.defaults()
+    d = spec.as_dict()
+    print(f"campaign {spec.name}: {spec.n} draws x {len(spec.variants)} variants of "
+          f"{d['duration']:g} s at {d['rate']:g} Hz from {spec.scenario}, "
+          f"{'sensors and EKF in the loop' if spec.estimator else 'true attitude'}; "
+          f"drawn: {', '.join(x.target.key for x in spec.draws) or 'nothing'}; "
+          f"parameters (* not the table's default):")
+    for label, values in used.items():
+        if len(used) > 1:
+            print(f" {label}:")
+        changed = {k for k, v in values.items() if v != defaults[k]}
+        print("\n".join(_format_values(values, changed)))
+    sys.stdout.flush()
+    try:
+        r = campaign.run(spec, out, workers=args.workers, scheduler=args.scheduler,
+                         security=security, timeout=args.timeout, report=not args.plots_off,
+                         connect_timeout=args.connect_timeout,
+                         command=" ".join(["mrpquad"] + args.argv))
+    except (campaign.SchedulerError, store.FolderError, runfolder.OutFolderError) as exc:
+        raise UsageError(str(exc)) from None
+    except campaign.CampaignError as exc:
+        _stderr(f"mrpquad {args.command}: {exc}")
+        return 1
+    except KeyboardInterrupt as exc:
+        r = exc.args[0] if exc.args and isinstance(exc.args[0], campaign.Result) else None
+        done = f"{len(r.rows)} flights are in {out}/; " if r is not None else ""
+        _stderr(f"mrpquad: interrupted; {done}run the same command to resume")
+        return 130
+    _Warnings(args.command, getattr(args, "rate_said", False)).report(
+        w for row in r.rows for w in (row.get("fmu_warnings") or "").split("\n") if w)
+    s = r.summary
+    rate = f", {r.flights_per_s:.1f} flights/s" if r.flown else ""
+    print(f"campaign {spec.name}: {s['flights']} flights ({r.flown} flown now{rate}, "
+          f"{r.wall_s:.1f} s in all, {r.where})")
+    for label, v in s["variants"].items():
+        h = v["height_lost"]
+        lo, hi = v["wilson95"]
+        worst = h["max"]
+        worst = (f"over {flight.DIVERGENCE_DISTANCE:g} m (a flight diverged)"
+                 if worst is not None and worst >= flight.DIVERGENCE_DISTANCE
+                 else f"{_g(worst)} m")
+        print(f"  {label}: success {100 * v['success_rate']:.2f} % [{100 * lo:.2f}, "
+              f"{100 * hi:.2f}] ({v['successes']}/{v['flights']}), height lost median "
+              f"{_g(h['median'])} m, p99 {_g(h['p99'])} m, max {worst} "
+              f"({_g(h['max_among_successes'])} m among successes), NaN: "
+              f"{'yes' if v['any_nan'] else 'no'}")
+    for cat, c in s["failures_by_category"].items():
+        print(f"  failed, {cat}: {c['count']} (e.g. flight {c['example_flight']}: "
+              f"{c['example']})")
+    print(f"wrote {out}/ (results.parquet, summary.json, report.md"
+          f"{', figures/' if not args.plots_off else ''}) in "
           f"{time.perf_counter() - args.t_start:.1f} s")
+    errors = sum(c["count"] for k, c in s["failures_by_category"].items()
+                 if k in ("raised", "timeout", "hung", "killed"))
+    if errors:
+        _stderr(f"mrpquad {args.command}: {errors} flights could not be flown to their end "
+                f"(raised, timed out, hung or killed their worker): see report.md")
+        return 1
     return 0
+
+
+def _g(x) -> str:
+    return "-" if x is None else f"{x:.3g}"
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
@@ -529,6 +586,45 @@ def _parents(scenario_names):
     return scenario, flight, seed
 
 
+def _campaign_options(p: argparse.ArgumentParser, out_default: str) -> None:
+    """The options of ``campaign`` and ``robustness`` (the spec's value where not given)."""
+    _num(p, "--n", int, help="draws (flights: N times the variants; default: the spec's)",
+         lower=1, upper=10 ** 7, metavar="N")
+    _num(p, "--seed", int, help="seed of the draws (default: the spec's)", lower=0,
+         metavar="N")
+    _num(p, "--duration", help="flight time, s (default: the spec's)", lower=0.0,
+         lower_open=True, metavar="S")
+    _num(p, "--rate", help="communication and control rate, Hz (default: the spec's, 1000)",
+         lower=0.0, lower_open=True, metavar="HZ")
+    _num(p, "--tolerance", help="distance from the reference at the end that counts as "
+                                "success, m (default: the spec's, 0.05)", lower=0.0,
+         lower_open=True, metavar="M")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="fix a value for every flight: a parameter (`mrpquad params`), a start "
+                        "value or reference./disturbance.ARG; a vector as a,b,c (repeatable)")
+    p.add_argument("--estimator", action="store_true",
+                   help="fly with the sensors and the MRP-EKF in the loop (attitude_source=1)")
+    p.add_argument("--allow-unstable-rate", action="store_true",
+                   help="fly even when 1/rate breaks a stability bound of the sampled "
+                        "controller (one warning line instead of exit 2)")
+    _num(p, "--workers", int, help="processes of the LocalCluster (default: the cores)",
+         lower=1, upper=1024, metavar="N")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="an existing Dask scheduler, tcp://HOST:PORT or tls://HOST:PORT "
+                        "(see the README's warning)")
+    p.add_argument("--tls-ca-file", metavar="FILE", help="CA certificate for tls://")
+    p.add_argument("--tls-cert", metavar="FILE", help="client certificate for tls://")
+    p.add_argument("--tls-key", metavar="FILE", help="client private key for tls://")
+    _num(p, "--connect-timeout", help="give up reaching --scheduler after this, s "
+                                      "(default: 5)", lower=0.0, lower_open=True, default=5.0,
+         metavar="S")
+    _num(p, "--timeout", help="time limit of one flight, s (default: 60)", lower=0.0,
+         lower_open=True, default=60.0, metavar="S")
+    p.add_argument("--out", metavar="DIR", help=f"output folder (default: {out_default})")
+    p.add_argument("--no-plots", dest="plots_off", action="store_true",
+                   help="do not draw figures")
+
+
 def parser() -> argparse.ArgumentParser:
     from mrpquad._version import __version__
     from mrpquad.codegen import cli as codegen_cli
@@ -580,23 +676,27 @@ def parser() -> argparse.ArgumentParser:
                    help="do not also fly the flight without recovery for Figs 6 and 10")
     f.set_defaults(func=_cmd_fly)
 
-    _, flight, seed = _parents(scenarios.SCENARIOS)
+    c = sub.add_parser(
+        "campaign", help="many flights on Dask: success rate, distributions, results.parquet",
+        description="Fly a campaign (a base scenario plus distributions; built in: "
+                    "`mrpquad campaign --list`, or a SPEC.toml) as Dask tasks of a few flights "
+                    "each on a LocalCluster or an existing scheduler; write results.parquet (one "
+                    "row per flight, as they come), summary.json, report.md and figures/ into "
+                    "--out. Re-running into the same folder flies only what is missing.")
+    c.add_argument("campaign", nargs="?", metavar="NAME|SPEC.toml",
+                   help="a built-in campaign or a TOML spec file")
+    c.add_argument("--list", action="store_true", help="list the built-in campaigns")
+    _campaign_options(c, "runs/NAME")
+    c.set_defaults(func=_cmd_campaign)
     r = sub.add_parser(
-        "robustness", parents=[flight, seed],
-        help="hover from many attitudes over SO(3) and spins; success rate",
-        description="Hover at [0, 0, 10] m from N attitudes drawn uniformly over SO(3) (plus "
-                    "exactly inverted starts) with spins up to 2 pi rad/s, true attitude fed "
-                    "back (or sensors and EKF with --estimator); report the share that ends "
-                    "at the setpoint, upright and steady.")
-    _num(r, "--n", int, help="number of starts (default: 500)", lower=1, upper=10 ** 6)
-    _num(r, "--tolerance", help="position error at the end that counts as success, m "
-                                "(default: 0.05)", lower=0.0, lower_open=True, metavar="M")
-    _num(r, "--workers", int, help="processes (default: the cores)", lower=1, upper=1024)
-    r.add_argument("--estimator", action="store_true",
-                   help="fly with the sensors and the MRP-EKF in the loop (attitude_source=1)")
-    r.add_argument("--out", default="runs/robustness", metavar="DIR",
-                   help="output folder (default: runs/robustness)")
-    r.set_defaults(func=_cmd_robustness, n=500, duration=15.0, tolerance=0.05)
+        "robustness", help="the campaign so3: hover from attitudes over SO(3) with spins",
+        description="The campaign so3 (`mrpquad campaign so3`, the same command): hover at "
+                    "[0, 0, 10] m from N attitudes drawn uniformly over SO(3) (the special "
+                    "starts first) with spins up to 2 pi rad/s, true attitude fed back (or "
+                    "sensors and EKF with --estimator); the share that ends at the setpoint, "
+                    "upright and steady, with every failure's reason.")
+    _campaign_options(r, "runs/robustness")
+    r.set_defaults(func=_cmd_campaign, campaign="so3", list=False, out="runs/robustness")
 
     scenario, flight, _ = _parents(scenarios.SCENARIOS)
     bn = sub.add_parser("bench", parents=[scenario, flight],

@@ -232,7 +232,6 @@ def run(sim, inp, out, states, *, n: int, h: float, rows: Callable, estimator: E
     del keep
     if status == DONE:
         return where
-    from .cosim import FMUError
     from .flight import FlightDiverged, divergence_message
     k = where["k"]
     if status == FMI_ERROR:   # the messages of CoSimulation._call

@@ -115,18 +115,25 @@ def test_a_previous_run_is_replaced_and_nothing_else(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]   # no stage left over
 
 
-def test_an_empty_folder_and_a_robustness_run_are_written_and_replaced(tmp_path):
+def test_an_empty_folder_takes_a_robustness_campaign_that_then_resumes(tmp_path):
+    # `mrpquad robustness` is the campaign so3: its folder is a run folder of the
+    # campaign, taken up again by the same command (nothing flown twice) and
+    # refused to another spec
     empty = tmp_path / "empty"
     empty.mkdir()
     args = ["robustness", "--n", "2", "--duration", "0.2", "--workers", "1", "--out",
             str(empty)]
     r = mrpquad(*args, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    assert {"robustness.json", "success.png", runfolder.MARKER} == {p.name for p in
-                                                                   empty.iterdir()}
-    r = mrpquad(*args, cwd=tmp_path)   # a robustness run is replaced by the next one
-    assert r.returncode == 0, r.stderr
-    assert json.loads((empty / runfolder.MARKER).read_text())["command"] == "robustness"
+    assert {"campaign.json", "results.parquet", "summary.json", "report.md", "figures",
+            runfolder.MARKER} == {p.name for p in empty.iterdir()}
+    assert json.loads((empty / runfolder.MARKER).read_text())["command"] == "campaign"
+    r = mrpquad(*args, cwd=tmp_path)
+    assert r.returncode == 0 and "(0 flown now" in r.stdout, r.stderr
+    before = tree(empty)
+    r = mrpquad(*args[:-2], "--seed", "1", "--out", str(empty), cwd=tmp_path)
+    assert r.returncode == 2 and "another spec (differs in seed)" in r.stderr
+    assert tree(empty) == before
 
 
 def test_runfolder_staged_is_atomic_on_failure(tmp_path):
@@ -168,7 +175,10 @@ def test_every_command_with_numbers_is_walked():
             ("bench", "--duration"), ("bench", "--rate"), ("bench", "--repeat"),
             ("robustness", "--duration"), ("robustness", "--tolerance"),
             ("robustness", "--workers"), ("robustness", "--n"), ("robustness", "--seed"),
-            ("robustness", "--rate")} <= found
+            ("robustness", "--rate"), ("campaign", "--n"), ("campaign", "--seed"),
+            ("campaign", "--duration"), ("campaign", "--rate"), ("campaign", "--tolerance"),
+            ("campaign", "--workers"), ("campaign", "--timeout"),
+            ("campaign", "--connect-timeout"), ("robustness", "--timeout")} <= found
 
 
 @pytest.mark.parametrize("command, option, value",
@@ -179,7 +189,8 @@ def test_every_bound_of_every_option_is_refused(command, option, value, tmp_path
     bound (and NaN, infinities, non-numbers, fractions for integers) exits 2 with
     one line naming the option, and nothing is written."""
     monkeypatch.chdir(tmp_path)
-    extra = ["--out", str(tmp_path / "out")] if command in ("fly", "robustness") else []
+    extra = (["--out", str(tmp_path / "out")] if command in ("fly", "robustness")
+             else ["so3", "--out", str(tmp_path / "out")] if command == "campaign" else [])
     code = cli.main([command, f"{option}={value}", *extra])
     err = capsys.readouterr().err
     assert code == 2, err
@@ -199,7 +210,9 @@ def test_every_bound_of_every_option_is_refused(command, option, value, tmp_path
     (["robustness", "--set", "Q_r=100"], "the rate must exceed 1.18e+04 Hz"),
     (["fly", "--scenario", "limited", "--rate", "20"], "h < 2 / a = 40.78 ms"),
     (["fly", "--scenario", "nope"], "invalid choice: 'nope'"),
-    (["robustness", "--set", "zz=1"], "unknown parameter 'zz'"),
+    (["robustness", "--set", "zz=1"], "unknown value 'zz'"),
+    (["campaign", "so3", "--set", "K_r=0"], "--set K_r = 0.0 violates K_r > 0"),
+    (["campaign", "nope"], "unknown campaign 'nope'"),
     (["build", "--out", "/proc/x"], "cannot write to --out /proc/x"),
     (["build", "--out", ""], "--out is empty"),
     (["params", "--fmu", "x"], "invalid choice: 'x'"),
@@ -396,11 +409,12 @@ def test_robustness_prints_and_records_every_parameter(tmp_path):
     r = mrpquad("robustness", "--n", "2", "--duration", "0.5", "--workers", "1",
                 "--set", "alpha=0.2", "--out", "rob", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    data = json.loads((tmp_path / "rob" / "robustness.json").read_text())
-    assert set(data["parameters"]) == set(params.NAMES)
-    assert data["parameters"]["use_motor_limits"] == 1       # the table's default, used
-    assert data["parameters"]["alpha"] == 0.2 and data["parameters_set"] == {"alpha": 0.2}
-    assert data["parameters"]["attitude_source"] == 0
+    data = json.loads((tmp_path / "rob" / "summary.json").read_text())
+    used = data["parameters"]["all flights"]
+    assert set(used) == set(params.NAMES)
+    assert used["use_motor_limits"] == 1       # the base scenario's, used
+    assert used["alpha"] == 0.2 and data["spec"]["set"] == {"alpha": 0.2}
+    assert used["attitude_source"] == 0
     for name in params.NAMES:
         assert f"{name}=" in r.stdout
     assert "alpha=0.2*" in r.stdout and "use_motor_limits=1 " in r.stdout + " "

@@ -1,7 +1,7 @@
 """The figures of a run, looked at by what they draw: the paper's order, a unit
 on every axis, the flight apart from its no-recovery twin, the recovery apart
 from the rest, the motor limit, the recovery figure, the disturbance error, the
-shadow switch, and the robustness scatter's legend and overlapping starts."""
+shadow switch, and the campaign's success map (legend, overlapping starts)."""
 from __future__ import annotations
 
 from types import SimpleNamespace
@@ -161,11 +161,15 @@ def test_mrp_figure_marks_the_shadow_switch(logs):
     plt.close(fig)
 
 
-def test_robustness_plot_legend_off_the_data_and_overlaps_marked(tmp_path):
-    from mrpquad.sim.metrics import tilt_deg
-    outs = [robustness.Outcome(list(s), list(w), lab, float(tilt_deg(s)[0]), True, "", 0.1,
-                               1.0, 0.1, 0.1, 0.01, 0.0, 0.0, False, [])
-            for s, w, lab in robustness.special_starts()]
+def test_success_map_legend_off_the_data_and_overlaps_marked(tmp_path):
+    """The campaign's success map (``mrpquad robustness`` is the campaign so3): the
+    six special starts flown (briefly), the legend below the panels, the starts
+    that fall on one point ringed with their count."""
+    from mrpquad.sim import campaign, campaign_report, spec
+    s = spec.with_overrides(spec.load("so3"), n=6, duration=0.2,
+                            sets={"controller_variant": [1.0]})
+    rows = [campaign.fly_one(s, fid, 60.0) for fid in range(6)]
+    assert [r["label"] for r in rows] == [lab for _, _, lab in robustness.special_starts()]
     captured = {}
     orig = plt.Figure.savefig
 
@@ -174,14 +178,16 @@ def test_robustness_plot_legend_off_the_data_and_overlaps_marked(tmp_path):
         return orig(fig, *a, **k)
     plt.Figure.savefig = keep
     try:
-        robustness.plot(outs, tmp_path / "s.png", "t")
+        campaign_report._success_map(plt, s, rows, tmp_path / "s.png")
     finally:
         plt.Figure.savefig = orig
     fig = captured["fig"]
     assert fig.legends and all(ax.get_legend() is None for ax in fig.axes)
+    ok = sum(r["success"] for r in rows[:3])
     notes = [tx.get_text() for tx in fig.axes[0].texts]
     # inverted at rest about x, y and the diagonal; the two inverted 2 pi rad/s spins
-    assert sorted(notes) == ["2 starts (2 ok)", "3 starts (3 ok)"]
+    assert sorted(notes) == sorted([f"3 starts ({ok} ok)",
+                                    f"2 starts ({rows[4]['success'] + rows[5]['success']} ok)"])
     assert (tmp_path / "s.png").stat().st_size > 10_000
 
 

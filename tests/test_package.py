@@ -54,7 +54,8 @@ def test_wheel_has_one_top_level_package_and_the_generated_c(wheel):
     for needed in ("mrpquad/generated/c/manifest.json", "mrpquad/generated/c/mrpquad_plant.c",
                    "mrpquad/generated/Quadrotor/modelDescription.xml",
                    "mrpquad/generated/QuadrotorPlant/config.h", "mrpquad/codegen/c/fmu.c",
-                   "mrpquad/model/params.py", "mrpquad/sim/cli.py"):
+                   "mrpquad/model/params.py", "mrpquad/sim/cli.py",
+                   "mrpquad/codegen/c/flight_loop.c", "mrpquad/sim/campaigns/so3.toml"):
         assert needed in names, needed
     lic = [n for n in names if n.endswith("LICENSE")]
     assert lic, "the wheel carries no LICENSE"
@@ -92,6 +93,13 @@ def test_installed_wheel_flies_from_any_folder(wheel, tmp_path):
     r2 = subprocess.run([sys.executable, str(script), "again"], cwd=work, env=env,
                         capture_output=True, text=True, timeout=600)
     assert r2.returncode == 0 and "building" not in r2.stderr, r2.stderr
+    # a campaign: its spec from the package data, its worker processes import the
+    # installed package and use the same per-user build
+    r3 = subprocess.run([sys.executable, "-m", "mrpquad.sim.cli", "campaign", "so3", "--n",
+                         "2", "--duration", "0.2", "--workers", "1", "--no-plots", "--out",
+                         "c"], cwd=work, env=env, capture_output=True, text=True, timeout=600)
+    assert r3.returncode == 0 and "building" not in r3.stderr, r3.stderr
+    assert (work / "c" / "results.parquet").is_file()
 
 
 def test_version_option():
@@ -156,7 +164,10 @@ def test_documentation_points_only_at_files_that_exist(doc):
 def test_documentation_sets_only_parameters_that_exist(doc):
     text = doc.read_text()
     set_names = set(re.findall(r"--set ([A-Za-z_][\w]*)=", text)) - {"NAME"}  # placeholder
-    assert not set_names - set(params.NAMES), sorted(set_names - set(params.NAMES))
+    # a parameter, or (campaigns) a start value or a group of them
+    from mrpquad.sim.spec import START_GROUPS, STATE_NAMES
+    known = set(params.NAMES) | set(STATE_NAMES) | set(START_GROUPS)
+    assert not set_names - known, sorted(set_names - known)
 
 
 def test_docstrings_point_only_at_files_in_the_repository():

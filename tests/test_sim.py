@@ -228,11 +228,13 @@ def test_robustness_small_sample(tmp_path, capsys):
     code = cli.main(["robustness", "--n", "6", "--duration", "4", "--workers", "1",
                      "--set", "use_motor_limits=0", "--out", str(out)])
     assert code == 0
-    data = json.loads((out / "robustness.json").read_text())
-    assert data["summary"]["n"] == 6 and not data["summary"]["any_nan"]
-    assert (out / "success.png").stat().st_size > 10_000
-    labels = [o["label"] for o in data["outcomes"]]
-    assert labels[0] == "inverted about x, at rest"  # the special starts come first
+    # `mrpquad robustness` is `mrpquad campaign so3`: the campaign's folder
+    data = json.loads((out / "summary.json").read_text())
+    assert data["flights"] == 6 and not data["any_nan"] and data["campaign"] == "so3"
+    assert (out / "figures" / "success_map.png").stat().st_size > 10_000
+    from mrpquad.sim import robustness
+    labels = {o["label"] for o in data["worst"]}   # all six (fewer than ten flights)
+    assert labels == {s[2] for s in robustness.special_starts()}
 
 
 def test_robustness_with_the_estimator_in_the_loop():

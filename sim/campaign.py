@@ -1,12 +1,12 @@
 """The campaign engine: many flights as tasks on ``dask.distributed``.
 
 :func:`run` flies every flight of a :class:`sim.spec.CampaignSpec` that its
-folder does not hold yet, one task per flight, on a ``LocalCluster`` of
-``workers`` processes (one thread each, listening on 127.0.0.1 only) or on an
-existing cluster (``scheduler``: ``tcp://`` or ``tls://`` with the
-``distributed`` security options), and writes each row as it comes
-(:mod:`sim.store`), then ``summary.json``, ``report.md`` and ``figures/``
-(:mod:`sim.campaign_report`).
+folder does not hold yet, in tasks of a few flights (:func:`chunk_size`), on a
+``LocalCluster`` of ``workers`` processes (one thread each, listening on
+127.0.0.1 only) or on an existing cluster (``scheduler``: ``tcp://`` or
+``tls://`` with the ``distributed`` security options), and writes each row as
+it comes (:mod:`sim.store`), then ``summary.json``, ``report.md`` and
+``figures/`` (:mod:`sim.campaign_report`).
 
 What a flight can do to the campaign, and what is recorded:
 
@@ -17,10 +17,13 @@ What a flight can do to the campaign, and what is recorded:
   return at all (stuck in C, or in a loop that never checks) is found by the
   client's watchdog (:func:`running` on every worker), recorded (``hung``), its
   task cancelled and its worker restarted by its nanny;
-* it kills its worker process: the scheduler retries it once
+* it kills its worker process: the scheduler retries its task once
   (``allowed-failures = 1`` on the LocalCluster), then reports it
-  ``KilledWorker`` and it is recorded (``killed``); a flight that was only
-  queued on that worker is flown again elsewhere.
+  ``KilledWorker``; the task's flights are flown again one per task, and the
+  one that kills its worker again is recorded (``killed``); a task that was
+  only queued on that worker is flown again elsewhere;
+* the scheduler goes away: the command ends (:class:`CampaignError`) with
+  what was flown saved.
 
 The FMU and libmrpquad reach the workers as the installed package: every
 worker imports ``mrpquad`` (it must be installed there, the same version) and

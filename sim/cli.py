@@ -631,7 +631,7 @@ def parser() -> argparse.ArgumentParser:
     from mrpquad.sim import scenarios
     ap = _Parser(
         prog="mrpquad",
-        description="MRP-based quadrotor control: symbolic model, generated C, FMI 2.0 FMUs.",
+        description="MRP-based quadrotor control: symbolic model, generated C, FMUs for FMI 2.0 and 3.0.",
         epilog="exit codes: 0 success; 1 a build failed or a flight stopped early; 2 bad "
                "usage or input (one line on stderr, nothing written); 3 fly: the flight "
                "missed its scenario's goal")

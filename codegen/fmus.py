@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from mrpquad.model import closed_loop, controller, params, plant
 
 #: unit of the time derivative of a quantity of the given unit
-DERIVATIVE_UNITS = {"m": "m/s", "m/s": "m/s2", "1": "1/s", "rad/s": "rad/s2"}
+DERIVATIVE_UNITS = {"m": "m/s", "m/s": "m/s2", "1": "1/s", "rad/s": "rad/s2", "N": "N/s"}
 
 
 @dataclass(frozen=True)
@@ -223,10 +223,15 @@ def quadrotor_fmu() -> FmuSpec:
 def _plant_input_defines() -> dict:
     """Sizes of the plant input ``[F, d, tau_d]`` that quadrotor_model.c assembles: the
     held thrusts, then the disturbances copied as one block of the FMU input from
-    ``U_<first disturbance>``.  Refuses layouts for which that copy would mislabel."""
+    ``U_<first disturbance>``; and that the controller's measurement, the rigid-body
+    state, is the start of the plant state (quadrotor_model.c passes ``x`` itself).
+    Refuses layouts for which either would mislabel."""
     if plant.INPUTS.offset(plant.DISTURBANCES) != len(plant.MOTORS):
         raise ValueError("the plant input must be the motor thrusts, then the disturbances")
     closed_loop.INPUTS.offset(plant.DISTURBANCES)  # one block of the Quadrotor input
+    if plant.STATES.offset(plant.RIGID_BODY) != 0:
+        # the controller reads the rigid-body state as the first entries of x
+        raise ValueError("the plant state must begin with the rigid-body state")
     return {"N_MOTORS": len(plant.MOTORS), "N_DISTURBANCES": len(plant.DISTURBANCES),
             "N_PLANT_U": plant.NU}
 

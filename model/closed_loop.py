@@ -58,15 +58,18 @@ def rate_loop_rates(P: Symbols):
     """
     omega = ca.SX.sym("omega", 3)
     zero = ca.SX.zeros(3)
-    x = plant.STATES.assemble(p=zero, v=zero, sigma=zero, omega=omega)
+    x = plant.RIGID_BODY.assemble(p=zero, v=zero, sigma=zero, omega=omega)
     xc = controller.STATES.assemble(z_d=zero, z_tau=zero, sigma_c=zero, sigma_c_dot=zero,
-                                    int_sigma_e=zero, delta_omega_0=zero, recovery_latch=0,
-                                    initialised=1)
+                                    int_sigma_e=zero, delta_omega_0=zero,
+                                    F_hat=ca.SX.zeros(4), recovery_latch=0, initialised=1)
     u = INPUTS.assemble(p_d=zero, v_d=zero, a_d=zero, sigma_hat=zero, omega_hat=omega,
                         d=zero, tau_d=zero)
     F, _, _ = control_sample(xc, x, u, P, ca.SX(1e-3))  # F does not depend on h
-    x_dot = plant.ode(x, plant.INPUTS.assemble(F=F, d=zero, tau_d=zero), P)
-    omega_dot = plant.STATES.get(x_dot, "omega")
+    # the rigid body under the thrust commanded (the true inertia): the sample-and-hold
+    # bound of an instantaneous actuator; a motor lag, where there is one, filters the
+    # held thrust and is not part of it
+    x_dot = plant.rigid_body_rhs(x, plant.limit_motors(F, P), zero, zero, P)
+    omega_dot = plant.RIGID_BODY.get(x_dot, "omega")
     jac = ca.Function("rate_jacobian", [omega, P.p], [ca.jacobian(omega_dot, omega)])
     return -ca.diag(jac(zero, P.p))
 

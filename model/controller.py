@@ -32,6 +32,8 @@ STATES = Layout(
     vector("int_sigma_e", "123", "s", "integral of sigma_e since the nominal law began "
            "(Eq 57)"),
     vector("delta_omega_0", "123", "rad/s", "delta_omega when the nominal law began (Eq 57)"),
+    vector("F_hat", "1234", "N", "the controller's model of the actual motor thrusts: its "
+           "commands through the motor lag with tau_motor"),
     scalar("recovery_latch", "1", "1 until the up-down recovery has ended for good "
            "(Section VI)"),
     scalar("initialised", "1", "0 before the first step; the first step starts the "
@@ -72,8 +74,8 @@ def start():
     """
     zero = [0.0, 0.0, 0.0]
     return STATES.assemble(z_d=zero, z_tau=zero, sigma_c=zero, sigma_c_dot=zero,
-                           int_sigma_e=zero, delta_omega_0=zero, recovery_latch=1.0,
-                           initialised=0.0)
+                           int_sigma_e=zero, delta_omega_0=zero, F_hat=[0.0] * 4,
+                           recovery_latch=1.0, initialised=0.0)
 
 
 def _continuous_rhs(xs, v, sigma, omega, f_B, tau, target, integrate, P: Symbols):
@@ -106,7 +108,8 @@ def _start_state(xc, p, v, omega, ref, P: Symbols):
         z_d=observer.force_observer_start(v, P),
         z_tau=observer.torque_observer_start(omega, P),
         sigma_c=sigma_d, sigma_c_dot=ca.SX.zeros(3), int_sigma_e=ca.SX.zeros(3),
-        delta_omega_0=STATES.get(xc, "delta_omega_0"), recovery_latch=1, initialised=0)
+        delta_omega_0=STATES.get(xc, "delta_omega_0"), F_hat=STATES.get(xc, "F_hat"),
+        recovery_latch=1, initialised=0)
 
 
 def _switch_command(sigma_c, sigma_c_dot):
@@ -127,7 +130,9 @@ def step(xc, x, est, ref, P: Symbols, h):
     xc : SX (20)
         Controller state, laid out as :data:`STATES`; start from :func:`start`.
     x : SX (12)
-        True plant state at the sample, laid out as :data:`model.plant.STATES`.
+        True rigid-body state at the sample, :data:`model.plant.RIGID_BODY` (what the
+        controller measures; the motors' actual thrusts are not measured: the
+        controller has its own model of them, ``F_hat``).
     est : SX (6)
         Attitude estimate, :data:`ESTIMATE`; used instead of the true sigma,
         omega when ``attitude_source = 1`` (p and v are always true).
@@ -179,7 +184,7 @@ def step(xc, x, est, ref, P: Symbols, h):
     A switch of sigma_c, or sigma given in the other set, does not change
     sigma_e at all (:func:`model.control.attitude_error`).
     """
-    s = plant.STATES.split(x)
+    s = plant.RIGID_BODY.split(x)
     e = ESTIMATE.split(est)
     p, v = s.p, s.v
     use_est = P.attitude_source > 0.5
@@ -218,7 +223,11 @@ def step(xc, x, est, ref, P: Symbols, h):
     K_r_v, Q_v = variant.retuned_gains(P)
     inner_v = control.inner_loop(sigma, omega, s_c, omega_c, omega_c_dot, int_e, d_omega_0,
                                  tau_d_hat, P, K_r=K_r_v, Q=Q_v)
-    f_flip, tau_flip, _, _ = variant.flip_command(sigma, omega, v[2], P)
+    # the angular acceleration the motors give now, by the controller's motor model
+    J = plant.inertia(P)
+    _, tau_hat = plant.wrench(xs.F_hat, P)
+    alpha_act = ca.solve(J, tau_hat - ca.cross(omega, J @ omega))
+    f_flip, tau_flip, _, _ = variant.flip_command(sigma, omega, v[2], P, alpha_act)
     ready = variant.handover_ready(sigma, omega, v[2], P)
     active_v = variant.recovery_active(xs.recovery_latch, initialised, phi, ready, P)
     F_v = variant.allocate_priority(ca.if_else(active_v, f_flip, f_B),
@@ -226,20 +235,29 @@ def step(xc, x, est, ref, P: Symbols, h):
 
     use_v = P.controller_variant > 0.5
     active = ca.if_else(use_v, active_v, active_paper)
-    F = ca.if_else(use_v, F_v, F_paper)
+    F = ca.if_else(use_v, variant.lag_compensated(F_v, xs.F_hat, P, h), F_paper)
     F_cmd = plant.limit_motors(F, P)
     f_B_app, tau_app = plant.wrench(F_cmd, P)
 
+    def wrench_at(t):
+        # the wrench the observers are driven with, t into the step: the paper's law
+        # takes its command as applied; the variant the thrust its motor model
+        # predicts (the command itself without lag)
+        return plant.wrench(ca.if_else(use_v, plant.motor_thrust(xs.F_hat, F_cmd, t, P),
+                                       F_cmd), P)
+
     xs_int = INTEGRATED.assemble(z_d=xs.z_d, z_tau=xs.z_tau, sigma_c=s_c, sigma_c_dot=s_cd,
                                  int_sigma_e=int_e)
-    rhs = lambda y: _continuous_rhs(y, v, sigma, omega, f_B_app, tau_app, target,
-                                    1 - active, P)
-    y = INTEGRATED.split(plant.rk4(rhs, xs_int, h))
+    rhs = lambda t, y: _continuous_rhs(y, v, sigma, omega, *wrench_at(t), target,
+                                       1 - active, P)
+    y = INTEGRATED.split(plant.rk4_t(rhs, xs_int, h))
     s_c_next, s_cd_next = _switch_command(y.sigma_c, y.sigma_c_dot)
 
     xc_next = STATES.assemble(z_d=y.z_d, z_tau=y.z_tau, sigma_c=s_c_next,
                               sigma_c_dot=s_cd_next, int_sigma_e=y.int_sigma_e,
-                              delta_omega_0=d_omega_0, recovery_latch=active, initialised=1)
+                              delta_omega_0=d_omega_0,
+                              F_hat=plant.motor_thrust(xs.F_hat, F_cmd, h, P),
+                              recovery_latch=active, initialised=1)
     out = OUTPUTS.assemble(f_B=f_B_app, tau=tau_app, d_hat=d_hat, tau_d_hat=tau_d_hat,
                            sigma_c=s_c, phi=phi, recovery=active)
     return F_cmd, xc_next, out

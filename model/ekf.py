@@ -10,7 +10,7 @@ from __future__ import annotations
 import casadi as ca
 
 from . import mrp
-from .plant import rk4, rotational_dynamics
+from .plant import inertia, rk4, rotational_dynamics
 from .signals import Layout, vector
 from .symbols import Symbols
 
@@ -32,7 +32,7 @@ def f(x, tau, tau_d, P: Symbols):
     """
     s = STATES.split(x)
     return STATES.assemble(sigma=mrp.G(s.sigma) @ s.omega,
-                           omega=rotational_dynamics(s.omega, tau, tau_d, P))
+                           omega=rotational_dynamics(s.omega, tau, tau_d, inertia(P)))
 
 
 def F(x, tau, tau_d, P: Symbols):

@@ -114,6 +114,40 @@ PARAMS: tuple[Param, ...] = (
     Param("use_motor_limits", 1, "1",
           "1: each motor thrust F_i is held in [0, r m g / 4]; 0: thrusts are unlimited",
           "plant", "motor bound from r of Fig 4", **_SWITCH),
+    # --- the realistic vehicle (issue 11, model/plant.py); each default is the ideal
+    # vehicle of the paper, so that the defaults reproduce its results bit for bit ---
+    # Motor lag: a propeller's thrust follows its command as a first-order lag; for a
+    # vehicle of this size (0.43 kg, ~8-10 inch propellers) the time constant from a
+    # thrust-stand step is 20-60 ms (RotorPy's Hummingbird: 50 ms; PX4's SITL iris:
+    # ~37 ms).  0 means no lag: the thrust is the limited command, exactly.
+    Param("tau_motor", 0.0, "s",
+          "time constant of the first-order motor lag dF_act/dt = (F_i - F_act_i)/tau_motor "
+          "(F_i after the limits); 0: no lag, the thrust is the command",
+          "plant", "project choice (issue 11): 0 = the paper's ideal motors",
+          lower=0.0, upper=1.0),
+    # Linear drag in body axes, -R^T diag(drag_xy, drag_xy, drag_z) R v: to first order
+    # the lumped rotor drag of RotorPy (induced drag and blade flapping, proportional to
+    # the speed through the rotor plane).  0.1 N s/m in the plane is 0.23 (m/s2)/(m/s)
+    # for 0.43 kg: a 1 m/s flight loses about 0.1 N, a quarter of a motor's hover thrust.
+    Param("drag_xy", 0.0, "N.s/m",
+          "linear drag coefficient in the body x-y plane (the rotor plane)",
+          "plant", "project choice (issue 11): 0 = the paper's drag-free vehicle",
+          lower=0.0),
+    Param("drag_z", 0.0, "N.s/m",
+          "linear drag coefficient along the body z axis (the thrust axis)",
+          "plant", "project choice (issue 11): 0 = the paper's drag-free vehicle",
+          lower=0.0),
+    # Model error: m and J_i are what the controller and the EKF believe; the simulated
+    # vehicle's mass is m (1 + mass_error), its inertia J_i (1 + inertia_error).
+    Param("mass_error", 0.0, "1",
+          "relative error of the believed mass: the true mass is m (1 + mass_error)",
+          "plant", "project choice (issue 11): 0 = the model is exact",
+          lower=-1.0, upper=1.0, lower_open=True),
+    Param("inertia_error", 0.0, "1",
+          "relative error of the believed inertia: the true inertia is J_i (1 + "
+          "inertia_error), i = 1, 2, 3",
+          "plant", "project choice (issue 11): 0 = the model is exact",
+          lower=-1.0, upper=1.0, lower_open=True),
     # --- fixed-step solver of the FMUs -----------------------------------
     Param("n_substeps", 1, "1",
           "RK4 substeps per communication step of the co-simulation solver",
@@ -252,6 +286,33 @@ PARAMS: tuple[Param, ...] = (
           "initial standard deviation of each body-rate component of the estimate (P0)",
           "estimator", "project choice (model/params.py): twice the gyro noise",
           **_POS),
+    # --- imperfect sensors of the realistic vehicle (issue 11, sim/sensors.py) ---------
+    # A MEMS gyro's bias after start-up calibration: ICM-20602 class +-1 deg/s zero-rate
+    # offset, drifting with temperature; 0.02 rad/s (1.1 deg/s) as the standard
+    # deviation of the constant bias drawn for each flight.  The attitude solution of a
+    # small autopilot arrives a few ms to tens of ms late (filtering of the accelerometer,
+    # the magnetometer's conversion, the solver): the solution of time t - latency
+    # arrives at t, rounded to the communication step.
+    Param("gyro_bias", 0.0, "rad/s",
+          "standard deviation of the gyro bias, a constant per flight and axis drawn from "
+          "the seed; 0: no bias",
+          "estimator", "project choice (issue 11): 0 = the paper's unbiased gyro",
+          lower=0.0),
+    Param("attitude_latency", 0.0, "s",
+          "latency of the attitude solution: the solution of time t - attitude_latency "
+          "arrives at t (rounded to the communication step); 0: none",
+          "estimator", "project choice (issue 11): 0 = the paper's instant solution",
+          lower=0.0, upper=1.0),
+    Param("ekf_gyro_bias", 0, "1",
+          "1: the MRP-EKF estimates the gyro bias (state [sigma, omega, b]); 0: it does not "
+          "(state [sigma, omega])",
+          "estimator", "project choice (issue 11)", **_SWITCH),
+    # The filter's prior on the bias: the gyro's specified bias, the same 0.02 rad/s as the
+    # realistic scenario's gyro_bias (the designer takes it from the data sheet).
+    Param("ekf_P0_bias_std", 0.02, "rad/s",
+          "initial standard deviation of each gyro-bias component of the estimate (P0, "
+          "with ekf_gyro_bias = 1)",
+          "estimator", "project choice (issue 11): the gyro's specified bias", **_POS),
     # --- the limits-aware variant (issue 5, model/variant.py), Quadrotor FMU only ----
     Param("controller_variant", 0, "1",
           "0: the paper's laws as printed; 1: the limits-aware variant (priority "
@@ -336,6 +397,19 @@ PARAMS: tuple[Param, ...] = (
     # roll/pitch rate below 1 rad/s (the nominal loop's rate term is then ~0.2 N m), fall
     # slower than 0.2 m/s (the bounded outer loop, at most lambda_1 + lambda_2 =
     # 5 m/s2 up, stops it within 4 mm).
+    # Motor lag (issue 11): the variant's motor model is tau_motor itself (the table's
+    # vehicle parameters are the model the controller uses, as m and J_i are).
+    Param("lag_response_time", 0.005, "s",
+          "variant: time constant with which the lag-compensated motor commands bring the "
+          "predicted thrust to the allocated one (0: within one sample); no effect "
+          "without motor lag",
+          "controller", "project choice (issue 11): see model/params.py", lower=0.0,
+          upper=1.0),
+    Param("flip_lag_lead", 1.0, "1",
+          "variant: the flip's braking curve and thrust look ahead by flip_lag_lead "
+          "tau_motor (the motors' lag); 0: no lead",
+          "controller", "project choice (issue 11): see model/params.py", lower=0.0,
+          upper=10.0),
     Param("handover_tilt", 5.0, "deg",
           "variant: the flip hands over to the nominal law only when the tilt is below "
           "this (and the rate and fall are small)",

@@ -1,9 +1,25 @@
-"""The vehicle: rigid-body quadrotor with MRP attitude (Eq 7-10).
+"""The vehicle: rigid-body quadrotor with MRP attitude (Eq 7-10), motor lag, drag
+and model error (the realistic vehicle of issue 11).
 
-State ``x = [p, v, sigma, omega]`` (inertial position and velocity, MRP of B
-relative to I, body rate in B), input ``u = [F_1..F_4, d, tau_d]`` (motor
-thrusts, force disturbance in I, torque disturbance in B).  The names below
-are the FMU variable names (the README, "The FMUs").
+State ``x = [p, v, sigma, omega, F_act]`` (inertial position and velocity, MRP of
+B relative to I, body rate in B, the actual thrust of each motor), input
+``u = [F_1..F_4, d, tau_d]`` (commanded motor thrusts, force disturbance in I,
+torque disturbance in B).  The names below are the FMU variable names (the
+README, "The FMUs").
+
+The realistic vehicle's terms, each off at its default (so that the defaults
+reproduce the ideal vehicle of the paper, bit for bit):
+
+* motor lag: ``dF_act/dt = (F_lim - F_act) / tau_motor`` with ``F_lim`` the
+  command after :func:`limit_motors`; the forces and torques come from
+  ``F_act``.  ``tau_motor = 0`` means no lag: the thrust *is* the limited
+  command (see :func:`motor_thrust`, :func:`ode` and :func:`step` for what
+  the state ``F_act`` then holds);
+* drag: ``-R^T diag(drag_xy, drag_xy, drag_z) R v`` (N, inertial frame), a
+  linear drag in body axes (:func:`drag_force`);
+* model error: the vehicle's true mass and inertia are ``m (1 + mass_error)``
+  and ``J_i (1 + inertia_error)`` (:func:`true_mass`, :func:`true_inertia`);
+  the controller and the EKF keep using ``m`` and ``J_i``.
 """
 from __future__ import annotations
 
@@ -13,12 +29,19 @@ from . import mrp
 from .signals import Layout, vector
 from .symbols import Symbols
 
-STATES = Layout(
+#: The rigid body's part of the state (Eq 7-9).
+RIGID_BODY = Layout(
     vector("p", "xyz", "m", "position in the inertial frame"),
     vector("v", "xyz", "m/s", "velocity in the inertial frame"),
     vector("sigma", "123", "1", "MRP of the body frame relative to the inertial frame"),
     vector("omega", "123", "rad/s", "body angular velocity in the body frame"),
-    label="plant state")
+    label="rigid-body state")
+#: The motors' part of the state: the thrust each motor actually gives.
+MOTOR_STATES = Layout(
+    vector("F_act", "1234", "N", "actual motor thrust along body z (first-order lag of the "
+           "limited command with tau_motor; with tau_motor = 0 the thrust is the command)"),
+    label="motor state")
+STATES = Layout(*RIGID_BODY.fields, *MOTOR_STATES.fields, label="plant state")
 MOTORS = Layout(vector("F", "1234", "N", "motor thrust along body z"), label="motor thrusts")
 DISTURBANCES = Layout(
     vector("d", "xyz", "N", "force disturbance in the inertial frame"),
@@ -35,8 +58,33 @@ MOTOR_POSITIONS_UNIT = ((-1, 1, 1, -1), (1, 1, -1, -1), (0, 0, 0, 0))
 
 
 def inertia(P: Symbols):
-    """Principal inertia matrix J (Fig 4)."""
+    """Principal inertia matrix J (Fig 4): what the controller and the EKF believe."""
     return ca.diag(ca.vertcat(P.J_1, P.J_2, P.J_3))
+
+
+def true_mass(P: Symbols):
+    """The vehicle's true mass ``m (1 + mass_error)``, kg (``m`` is the controller's)."""
+    return P.m * (1 + P.mass_error)
+
+
+def true_inertia(P: Symbols):
+    """The vehicle's true inertia ``diag(J_i (1 + inertia_error))``, kg m2."""
+    k = 1 + P.inertia_error
+    return ca.diag(ca.vertcat(P.J_1 * k, P.J_2 * k, P.J_3 * k))
+
+
+def drag_force(sigma, v, P: Symbols):
+    """Linear body-frame drag ``-R^T diag(drag_xy, drag_xy, drag_z) R v``, N (inertial).
+
+    The velocity in body axes ``R v`` meets the coefficients ``drag_xy`` (N s/m, in
+    the rotor plane) and ``drag_z`` (along the thrust axis), and the force is rotated
+    back: to first order the lumped rotor drag of RotorPy's multirotor model
+    (blade flapping and induced drag, proportional to the speed through the rotor
+    plane).
+    """
+    Rm = mrp.R(sigma)
+    D = ca.diag(ca.vertcat(P.drag_xy, P.drag_xy, P.drag_z))
+    return -(Rm.T @ (D @ (Rm @ v)))
 
 
 def motor_positions(P: Symbols):
@@ -103,32 +151,78 @@ def allocate(f_B, tau, P: Symbols):
     return M.T @ scaled
 
 
-def rotational_dynamics(omega, tau, tau_d, P: Symbols):
+def rotational_dynamics(omega, tau, tau_d, J):
     """Euler's rotation equation (Eq 9), ``omega_dot = J^-1 (-S(omega) J omega + tau +
     tau_d)``, rad/s2: body rate ``omega`` (rad/s), control and disturbance torques
-    in the body frame (N m).  The plant (:func:`ode`) and the EKF model
-    (:func:`model.ekf.f`) both use it."""
-    J = inertia(P)
+    in the body frame (N m), inertia matrix ``J`` (kg m2).  The plant (:func:`ode`,
+    with the true inertia) and the EKF model (:func:`model.ekf.f`, with the nominal
+    one) both use it."""
     return ca.solve(J, -mrp.skew(omega) @ (J @ omega) + tau + tau_d)
 
 
-def ode(x, u, P: Symbols):
-    """Right-hand side ``x_dot = f(x, u)`` of Eq 7-9.
+def has_motor_lag(P: Symbols):
+    """1 when the motors lag (``tau_motor > 0``), 0 when the thrust is the command."""
+    return P.tau_motor > 0
 
-    ``p_dot = v``, ``v_dot = -g e3 + f_B/m R^T e3 + d/m`` (Eq 7, 8),
-    ``sigma_dot = G(sigma) omega`` (Eq 3), and
-    ``omega_dot = J^-1 (-S(omega) J omega + tau + tau_d)`` (Eq 9), with the
-    thrusts limited by :func:`limit_motors` and mixed by Eq 10.
+
+def motor_decay(s, P: Symbols):
+    """``exp(-s / tau_motor)``: the share of a thrust error left after ``s`` seconds
+    with the command held; exactly 0 for ``tau_motor = 0`` (no lag), for every
+    ``s >= 0``, ``s = 0`` included (the thrust is the command from the instant it is
+    given)."""
+    return ca.if_else(has_motor_lag(P), ca.exp(-s / ca.fmax(P.tau_motor, mrp.TINY)), 0)
+
+
+def motor_thrust(F_act, F_lim, s, P: Symbols):
+    """The motors' thrust ``s`` seconds after ``F_act``, with the limited command
+    ``F_lim`` held: ``F_lim + (F_act - F_lim) exp(-s / tau_motor)``, the exact
+    solution of the lag; ``F_lim`` itself, exactly, for ``tau_motor = 0``."""
+    return ca.if_else(has_motor_lag(P), F_lim + (F_act - F_lim) * motor_decay(s, P), F_lim)
+
+
+def rigid_body_rhs(xr, F_thrust, d, tau_d, P: Symbols):
+    """Right-hand side of Eq 7-9 for the rigid-body state ``xr`` (:data:`RIGID_BODY`)
+    under the motor thrusts ``F_thrust`` (N, as given: no limits here).
+
+    ``p_dot = v``, ``m_t v_dot = -m_t g e3 + f_B R^T e3 + d + D(v)`` (Eq 7, 8; ``D``
+    the drag of :func:`drag_force`), ``sigma_dot = G(sigma) omega`` (Eq 3) and
+    ``omega_dot = J_t^-1 (-S(omega) J_t omega + tau + tau_d)`` (Eq 9), with the true
+    mass ``m_t`` and inertia ``J_t`` and ``f_B, tau`` from the mixer of Eq 10.
+    """
+    s = RIGID_BODY.split(xr)
+    f_B, tau = wrench(F_thrust, P)
+    e3 = ca.SX([0, 0, 1])
+    m_t = true_mass(P)
+    return RIGID_BODY.assemble(
+        p=s.v,                                                              # Eq 7
+        v=(-P.g * e3 + f_B / m_t * (mrp.R(s.sigma).T @ e3) + d / m_t       # Eq 8
+           + drag_force(s.sigma, s.v, P) / m_t),
+        sigma=mrp.G(s.sigma) @ s.omega,                                     # Eq 3
+        omega=rotational_dynamics(s.omega, tau, tau_d, true_inertia(P)))   # Eq 9
+
+
+def ode(x, u, P: Symbols):
+    """Right-hand side ``x_dot = f(x, u)``: Eq 7-9 and the motor lag (Model Exchange).
+
+    With ``tau_motor > 0`` the forces come from the state ``F_act`` and
+    ``dF_act/dt = (F_lim - F_act) / tau_motor``, ``F_lim`` the command after
+    :func:`limit_motors`.  With ``tau_motor = 0`` the motors are algebraic: the
+    forces come from ``F_lim`` itself and ``dF_act/dt = 0``.  A continuous state
+    cannot follow a command that jumps (that would need an event at every change
+    of an input), so in Model Exchange ``F_act`` then keeps its start value and
+    acts on nothing: well defined, no division by zero, and the rigid body exactly
+    the ideal vehicle's.  (Co-Simulation, :func:`step`, sets ``F_act`` to the
+    thrust applied over each substep instead.)
     """
     s = STATES.split(x)
     w = INPUTS.split(u)
-    f_B, tau = wrench(limit_motors(w.F, P), P)
-    e3 = ca.SX([0, 0, 1])
-    return STATES.assemble(
-        p=s.v,                                                              # Eq 7
-        v=-P.g * e3 + f_B / P.m * (mrp.R(s.sigma).T @ e3) + w.d / P.m,     # Eq 8
-        sigma=mrp.G(s.sigma) @ s.omega,                                     # Eq 3
-        omega=rotational_dynamics(s.omega, tau, w.tau_d, P))               # Eq 9
+    F_lim = limit_motors(w.F, P)
+    lag = has_motor_lag(P)
+    F_thrust = ca.if_else(lag, s.F_act, F_lim)
+    rate = ca.if_else(lag, (F_lim - s.F_act) / ca.fmax(P.tau_motor, mrp.TINY), ca.SX.zeros(4))
+    xr = STATES.extract(x, RIGID_BODY)
+    return STATES.assemble(RIGID_BODY.split(rigid_body_rhs(xr, F_thrust, w.d, w.tau_d, P)),
+                           F_act=rate)
 
 
 def rk4(f, x, h):
@@ -140,22 +234,47 @@ def rk4(f, x, h):
     return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
-def step(x, u, P: Symbols, h):
-    """One RK4 substep of the plant with inputs held, then the MRP switch.
+def rk4_t(f, x, h):
+    """One classical Runge-Kutta step of ``x_dot = f(s, x)`` over ``h``, ``s`` the time
+    into the step (0, h/2, h/2, h at the four stages)."""
+    k1 = f(0, x)
+    k2 = f(h / 2, x + h / 2 * k1)
+    k3 = f(h / 2, x + h / 2 * k2)
+    k4 = f(h, x + h * k3)
+    return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
-    This is the substep of the FMUs' fixed-step co-simulation solver.
+
+def step(x, u, P: Symbols, h):
+    """One substep of the plant with the inputs held, then the MRP switch.
+
+    The substep of the FMUs' fixed-step co-simulation solver.  The motor lag is
+    linear with the command held, so it is integrated exactly: the thrust ``s``
+    into the substep is :func:`motor_thrust` (``F_lim + (F_act - F_lim)
+    exp(-s/tau_motor)``), stable for any ``tau_motor`` and ``h``; the rigid body
+    (Eq 7-9) is integrated by one classical RK4 step under that thrust, evaluated
+    at the stage times.  ``F_act`` at the end is the thrust there: for
+    ``tau_motor = 0`` the limited command held over the substep, exactly, and the
+    rigid body is integrated exactly as the ideal vehicle's (bit for bit).
     """
-    xn = STATES.split(rk4(lambda xx: ode(xx, u, P), x, h))
-    return STATES.assemble(p=xn.p, v=xn.v, sigma=mrp.switch(xn.sigma), omega=xn.omega)
+    s = STATES.split(x)
+    w = INPUTS.split(u)
+    F_lim = limit_motors(w.F, P)
+    xr = STATES.extract(x, RIGID_BODY)
+    xn = RIGID_BODY.split(rk4_t(
+        lambda t, xx: rigid_body_rhs(xx, motor_thrust(s.F_act, F_lim, t, P), w.d, w.tau_d, P),
+        xr, h))
+    return STATES.assemble(p=xn.p, v=xn.v, sigma=mrp.switch(xn.sigma), omega=xn.omega,
+                           F_act=motor_thrust(s.F_act, F_lim, h, P))
 
 
 def angular_momentum_inertial(x, P: Symbols):
-    """Angular momentum in the inertial frame, ``R^T J omega`` (an invariant)."""
+    """Angular momentum in the inertial frame, ``R^T J_t omega`` (an invariant of the
+    torque-free rigid body; true inertia)."""
     s = STATES.split(x)
-    return mrp.R(s.sigma).T @ (inertia(P) @ s.omega)
+    return mrp.R(s.sigma).T @ (true_inertia(P) @ s.omega)
 
 
 def rotational_energy(x, P: Symbols):
-    """Rotational kinetic energy ``omega' J omega / 2`` (an invariant)."""
+    """Rotational kinetic energy ``omega' J_t omega / 2`` (an invariant; true inertia)."""
     omega = STATES.get(x, "omega")
-    return 0.5 * ca.dot(omega, inertia(P) @ omega)
+    return 0.5 * ca.dot(omega, true_inertia(P) @ omega)

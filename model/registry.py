@@ -125,7 +125,7 @@ def _ekf() -> list[ca.Function]:
 def _control() -> list[ca.Function]:
     P = symbols()
     xc = ca.SX.sym("xc", closed_loop.NZ)
-    x = ca.SX.sym("x", plant.NX)
+    x = ca.SX.sym("x", len(plant.RIGID_BODY))
     u = ca.SX.sym("u", closed_loop.NU)
     h = ca.SX.sym("h")
     d_z, a_dz = ca.SX.sym("d_z_bound"), ca.SX.sym("a_dz_bound")

@@ -187,7 +187,7 @@ def braking_rate(theta, alpha_max, P: Symbols):
     return ca.sign(theta) * mag
 
 
-def flip_thrust(sigma, v_z, P: Symbols):
+def flip_thrust(sigma, v_z, P: Symbols, omega=None):
     """Collective thrust request of the flip, N.
 
     ``max(0, cos tilt) min(r m g, m max(0, g - flip_thrust_gain v_z))``: nothing
@@ -195,13 +195,28 @@ def flip_thrust(sigma, v_z, P: Symbols):
     cosine) while falling faster than ``(r - 1) g / flip_thrust_gain``, the
     weight when not falling.  The allocation may add the thrust its torque needs
     (a torque needs ``f_B >= |tau_1| / d``-type thrust: motors only push).
+
+    With motor lag and ``omega`` given, the cosine is that of the tilt
+    :func:`lag_lead` ahead (the up direction ``b - T omega x b``, normalised), so
+    that the motors spin up while the thrust axis comes up through the horizon and
+    give their thrust once it points up.
     """
-    c = up_in_body(sigma)[2]
+    b = up_in_body(sigma)
+    c = b[2]
+    if omega is not None:
+        T = lag_lead(P)
+        bp = b - T * ca.cross(omega, b)
+        c = ca.if_else(plant.has_motor_lag(P), bp[2] / ca.norm_2(bp), c)
     level = ca.fmin(P.r * P.m * P.g, P.m * ca.fmax(0, P.g - P.flip_thrust_gain * v_z))
     return ca.fmax(0, c) * level
 
 
-def flip_command(sigma, omega, v_z, P: Symbols):
+def lag_lead(P: Symbols):
+    """How far the flip looks ahead for the motor lag, ``flip_lag_lead tau_motor``, s."""
+    return P.flip_lag_lead * P.tau_motor
+
+
+def flip_command(sigma, omega, v_z, P: Symbols, alpha_act=None):
     """``(f_B, tau, k, theta)``: thrust (N) and torque (N m) requested by the flip,
     its tilt axis (body x-y) and the angle to go (rad).
 
@@ -212,15 +227,30 @@ def flip_command(sigma, omega, v_z, P: Symbols):
     far from upright the request leaves the box and :func:`allocate_priority`
     applies the largest torque in its direction: full acceleration, then full
     braking along the square-root curve.
+
+    With motor lag the torque follows its command only ``tau_motor`` later, so the
+    rate loop acts on the state predicted :func:`lag_lead` ahead under the angular
+    acceleration the motors give now (``alpha_act``, body frame, from the
+    controller's motor model): ``omega_p = omega + T alpha_act`` and the angle to go
+    ``theta - T omega . k - T^2/2 alpha_act . k`` (a Smith-predictor-like lead: the
+    turn is braked that much earlier, and the rate loop damps the lagged actuator).
     """
     k = tilt_axis(sigma, omega, P)
     theta = angle_to_go(k, sigma)
-    w_des = braking_rate(theta, max_tilt_acceleration(k, P), P)
+    if alpha_act is None:
+        alpha_act = ca.SX.zeros(3)
+    T = ca.if_else(plant.has_motor_lag(P), lag_lead(P), 0)
+    tilt_rate = omega[0] * k[0] + omega[1] * k[1]
+    tilt_acc = alpha_act[0] * k[0] + alpha_act[1] * k[1]
+    theta_p = ca.if_else(plant.has_motor_lag(P),
+                         theta - T * tilt_rate - T * T / 2 * tilt_acc, theta)
+    omega_p = ca.if_else(plant.has_motor_lag(P), omega + T * alpha_act, omega)
+    w_des = braking_rate(theta_p, max_tilt_acceleration(k, P), P)
     w_cmd = ca.vertcat(w_des * k[0], w_des * k[1], 0)
     J = plant.inertia(P)
-    alpha = P.flip_rate_gain * (w_cmd - omega)
+    alpha = P.flip_rate_gain * (w_cmd - omega_p)
     tau = J @ alpha + ca.cross(omega, J @ omega)
-    return flip_thrust(sigma, v_z, P), tau, k, theta
+    return flip_thrust(sigma, v_z, P, omega), tau, k, theta
 
 
 def handover_ready(sigma, omega, v_z, P: Symbols):
@@ -245,3 +275,27 @@ def recovery_active(latch, initialised, phi_deg, ready, P: Symbols):
     go_on = ca.logic_not(ready)
     return ca.logic_and(ca.logic_and(latch > 0.5, P.use_recovery > 0.5),
                         ca.if_else(initialised > 0.5, go_on, start))
+
+
+# --------------------------------------------------------------------------
+# motor lag (issue 11)
+# --------------------------------------------------------------------------
+def lag_compensated(F_des, F_hat, P: Symbols, h):
+    """Motor commands that bring the predicted thrust ``F_hat`` to ``F_des``, N.
+
+    Over one sample of length ``h`` with the command ``F`` held, a motor's thrust
+    goes from ``F_hat`` to ``F + (F_hat - F) a``, ``a = exp(-h / tau_motor)``
+    (:func:`model.plant.motor_thrust`).  The variant asks that the predicted thrust
+    approach ``F_des`` with the time constant ``lag_response_time`` instead of
+    ``tau_motor``, i.e. reach ``F_des + (F_hat - F_des) c``, ``c = exp(-h /
+    lag_response_time)`` (0 for ``lag_response_time = 0``: reach it within the
+    sample), which needs ``F = F_hat + k (F_des - F_hat)``, ``k = (1 - c) / (1 -
+    a)``, never less than 1 (never slower than the motor itself).  The motor
+    limits (applied after this by the caller) cut ``F`` where the motors cannot do
+    it.  Without lag (``tau_motor = 0``) the result is ``F_des``, exactly.
+    """
+    a = plant.motor_decay(h, P)
+    c = ca.if_else(P.lag_response_time > 0,
+                   ca.exp(-h / ca.fmax(P.lag_response_time, mrp.TINY)), 0)
+    k = ca.fmax(1, (1 - c) / ca.fmax(1 - a, mrp.TINY))
+    return ca.if_else(plant.has_motor_lag(P), F_hat + k * (F_des - F_hat), F_des)

@@ -14,7 +14,7 @@ Usage (in a checkout whose FMUs are to be recorded)::
     python scripts/ideal_reference.py [--out tests/data/ideal_vehicle.npz]
 
 The runs drive the FMUs through fmpy directly, so they depend on nothing but the
-FMUs' variable names (the contract of DESIGN.md):
+FMUs' variable names (the names contract of the README, "The FMUs"):
 
 * ``plant_cs``: QuadrotorPlant, Co-Simulation, 2 s at 1 kHz (2 substeps) from
   the paper's start (inverted, 2 pi rad/s about y) with motor commands that cross

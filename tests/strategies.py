@@ -79,18 +79,24 @@ plant_sigmas = _sigmas_around_the_ball(st.one_of(
 # Per-motor limit at the defaults is r m g / 4 = 4.02 N: thrusts from -2 to 7 N
 # are inside and outside the bounds on both sides.
 thrusts = vectors(-2.0, 7.0, 4)
-plant_states = st.builds(lambda p, v, s, w: np.concatenate([p, v, s, w]),
+#: [p, v, sigma, omega, F_act]: the rigid body and the motors' actual thrusts
+plant_states = st.builds(lambda p, v, s, w, Fa: np.concatenate([p, v, s, w, Fa]),
                          vectors(-10.0, 10.0), vectors(-5.0, 5.0), plant_sigmas,
-                         vectors(-20.0, 20.0))
+                         vectors(-20.0, 20.0), vectors(0.0, 5.0, 4))
 plant_inputs = st.builds(lambda F, d, t: np.concatenate([F, d, t]),
                          thrusts, vectors(-2.0, 2.0), vectors(-0.1, 0.1))
 plant_parameters = st.builds(
-    lambda lim, m, d, c, r, J, g: params.vector(
+    lambda lim, m, d, c, r, J, g, real: params.vector(
         {"use_motor_limits": lim, "m": m, "d": d, "c": c, "r": r,
-         "J_1": J[0], "J_2": J[1], "J_3": J[2], "g": g}),
+         "J_1": J[0], "J_2": J[1], "J_3": J[2], "g": g,
+         "tau_motor": real[0], "drag_xy": real[1], "drag_z": real[2],
+         "mass_error": real[3], "inertia_error": real[4]}),
     st.sampled_from([0, 1]), st.floats(0.2, 2.0), st.floats(0.05, 0.5),
     st.floats(0.0, 0.1), st.floats(1.5, 5.0), vectors(1e-3, 2e-2),
-    st.sampled_from([0.0, 9.81]))
+    st.sampled_from([0.0, 9.81]),
+    # the realistic vehicle (issue 11): motor lag (0 = none), drag, model error
+    st.tuples(st.one_of(st.just(0.0), st.floats(1e-3, 0.2)), st.floats(0.0, 0.5),
+              st.floats(0.0, 0.5), st.floats(-0.5, 0.5), st.floats(-0.5, 0.5)))
 limit_flags = st.sampled_from([0, 1])
 
 # ---------------------------------------------------------------- the EKF (model/ekf.py)

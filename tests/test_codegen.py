@@ -211,10 +211,14 @@ def test_derivative_dependencies_match_casadi_sparsity(plant_fmu):
     # moves it somewhere (finite differences at random points)
     rng = np.random.default_rng(3)
     seen = {der: set() for der in deps}
-    for _ in range(5):
-        x0 = np.concatenate([rng.normal(size=6), rng.uniform(-0.5, 0.5, 3), rng.normal(size=3)])
+    for k in range(6):
+        x0 = np.concatenate([rng.normal(size=6), rng.uniform(-0.5, 0.5, 3), rng.normal(size=3),
+                             rng.uniform(0.5, 3, 4)])
         u0 = np.concatenate([rng.uniform(0.5, 3, 4), rng.normal(size=6)])
-        pv = params.vector({"use_motor_limits": int(rng.integers(0, 2))})
+        # the structure covers both motor models: with lag (the forces from F_act, which
+        # follows F) and without (the forces from F, der(F_act) = 0); drag on
+        pv = params.vector({"use_motor_limits": int(rng.integers(0, 2)),
+                            "tau_motor": 0.05 * (k % 2), "drag_xy": 0.1, "drag_z": 0.05})
         z0 = np.concatenate([x0, u0])
         f0 = np.asarray(f(x0, u0, pv)).ravel()
         for j, name in enumerate(knowns):

@@ -43,7 +43,7 @@ def col(a):
 def fns():
     P = symbols()
     sx = ca.SX.sym
-    xc, x, h = sx("xc", len(XC)), sx("x", plant.NX), sx("h")
+    xc, x, h = sx("xc", len(XC)), sx("x", len(plant.RIGID_BODY)), sx("h")
     est, ref = sx("est", len(controller.ESTIMATE)), sx("ref", len(control.REFERENCE))
     p, v, d_hat, U = sx("p", 3), sx("v", 3), sx("d_hat", 3), sx("U", 3)
     s, sc, scd, scdd, sd = sx("s", 3), sx("sc", 3), sx("scd", 3), sx("scdd", 3), sx("sd", 3)
@@ -89,7 +89,9 @@ def fns():
     zero = ca.SX.zeros(3)
     il = control.inner_loop(sig, om, sc, zero, zero, Is, dw0, zero, P)
     F = plant.allocate(P.m * P.g, il.tau, P)
-    ydot = ca.vertcat(plant.ode(xs, ca.vertcat(F, ca.SX.zeros(6)), P), il.sigma_e)
+    # the rigid body without motor lag (tau_motor = 0: the thrust is the limited command)
+    ydot = ca.vertcat(plant.rigid_body_rhs(xs, plant.limit_motors(F, P), zero, zero, P),
+                      il.sigma_e)
     V = control.lyapunov(il.sigma_e, il.delta_omega, il.z, P)
     u_r = il.delta_omega + P.K_I * il.z
     W = P.Q_r * ca.dot(u_r, u_r)  # -V_r_dot claimed by Eq 61
@@ -115,7 +117,9 @@ def random_sigma(rng, n):
 # layout
 # --------------------------------------------------------------------------
 def test_layout_and_start_state():
-    assert len(XC.names) == len(XC) == len(controller.start()) == 20
+    assert len(XC.names) == len(XC) == len(controller.start()) == 24
+    # the controller's motor model starts at idle, as the plant's motors do by default
+    assert_allclose(XC.get(controller.start(), "F_hat"), 0.0)
     assert controller.OUTPUTS.names == (
         "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z",
         "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3",
@@ -506,11 +510,12 @@ def test_step_is_independent_of_the_mrp_set():
         obs, s_c = rng.normal(0, 0.1, 6), random_sigma(rng, 1)[0] * 0.9
         s_cd, pid = rng.normal(0, 0.5, 3), rng.normal(0, 0.1, 6)
         xc = XC.assemble(z_d=obs[:3], z_tau=obs[3:], sigma_c=s_c, sigma_c_dot=s_cd,
-                         int_sigma_e=pid[:3], delta_omega_0=pid[3:], recovery_latch=0.0,
+                         int_sigma_e=pid[:3], delta_omega_0=pid[3:],
+                         F_hat=rng.uniform(0, QUARTER, 4), recovery_latch=0.0,
                          initialised=1.0)
         ref = rng.normal(0, 1, 9)
         F0, _, o0, _ = step(xc, x, ref)
-        x_sh = plant.STATES.replace(x, sigma=-s / (s @ s))
+        x_sh = plant.RIGID_BODY.replace(x, sigma=-s / (s @ s))
         F1, _, o1, _ = step(xc, x_sh, ref)
         assert_allclose(F1, F0, rtol=1e-9, atol=1e-9)
         xc_rest = XC.replace(xc, sigma_c_dot=0.0)
@@ -686,6 +691,7 @@ def test_step_is_finite_for_any_attitude_and_spin():
         s_cd, pid = rng.normal(0, 1, 3), rng.normal(0, 1, 6)
         xc_rand = XC.assemble(z_d=obs[:3], z_tau=obs[3:], sigma_c=s_c, sigma_c_dot=s_cd,
                               int_sigma_e=pid[:3], delta_omega_0=pid[3:],
+                              F_hat=rng.uniform(0, QUARTER, 4),
                               recovery_latch=float(k % 2), initialised=1.0)
         for xc in (controller.start(), xc_rand):
             for src in (0, 1):
@@ -705,12 +711,12 @@ def test_inverted_at_rest_recovers_upright():
     fp = ca.Function("plant", *(lambda P, x, u, h: ([x, u, P.p, h], [plant.step(x, u, P, h)]))(
         symbols(), ca.SX.sym("x", plant.NX), ca.SX.sym("u", plant.NU), ca.SX.sym("h")))
     pv, h = pvec(), 1e-3
-    x = np.r_[0, 0, 10, 0, 0, 0, 0.0, 1.0, 0.0, 0, 0, 0]
+    x = np.r_[0, 0, 10, 0, 0, 0, 0.0, 1.0, 0.0, 0, 0, 0, np.zeros(4)]  # motors idle
     xc = controller.start()
     ref = np.r_[0, 0, 10, np.zeros(6)]
     phis = []
     for _ in range(500):
-        F, xc, out, raw = step(xc, x, ref, p=pv, h=h)
+        F, xc, out, raw = step(xc, x[:12], ref, p=pv, h=h)  # the rigid body is measured
         assert np.all(np.isfinite(raw))
         x = col(fp(x, np.r_[F, np.zeros(6)], pv, h))
         phis.append(out["phi"])

@@ -220,7 +220,7 @@ def monte_carlo(lib, n_runs, duration, filter_values=None, sensor_values=None,
     P0 = default_P0(filter_values)
     for r in range(n_runs):
         rng = np.random.default_rng(seed0 + r)
-        xt = np.zeros(12)
+        xt = np.zeros(16)  # the plant state; motors idle (no lag: unused)
         xt[6:9] = Rotation.random(random_state=rng.integers(1 << 31)).as_mrp()
         xt[9:12] = rng.normal(0, 1, 3)
         ekf = MrpEkf(filter_values, lib=lib)
@@ -348,7 +348,7 @@ def flip_run(lib, use_rule=True, reference=False, seed=7, duration=2.0):
     a principal axis crosses |sigma| = 1 at t = 0, 1, 2 s."""
     plant_step = lib.function("plant_step")
     n = int(round(duration / H))
-    xt = np.zeros(12)
+    xt = np.zeros(16)  # the plant state; motors idle (no lag: unused)
     xt[6:9] = [0.0, 1.0, 0.0]
     xt[9:12] = [0.0, 2 * np.pi, 0.0]
     ekf = ReferenceEkf(lib=lib, use_rule=use_rule) if reference else MrpEkf(lib=lib)

@@ -23,7 +23,11 @@ from mrpquad.model import params, plant, registry
 
 DEFAULTS = params.defaults()
 STATES = ["p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3",
-          "omega_1", "omega_2", "omega_3"]
+          "omega_1", "omega_2", "omega_3", "F_act_1", "F_act_2", "F_act_3", "F_act_4"]
+NX = len(STATES)
+#: the realistic vehicle (issue 11): motor lag, drag, model error
+REALISTIC = {"tau_motor": 0.04, "drag_xy": 0.1, "drag_z": 0.05, "mass_error": 0.1,
+             "inertia_error": -0.1}
 MOTORS = ["F_1", "F_2", "F_3", "F_4"]
 INPUTS = MOTORS + ["d_x", "d_y", "d_z", "tau_d_1", "tau_d_2", "tau_d_3"]
 H_CS = 1e-3  # communication step of the physics tests, s
@@ -178,11 +182,12 @@ def test_model_exchange_step_event_switches_to_the_shadow_set(plant_fmu):
     fmi2NewDiscreteStates then replaces sigma by -sigma / |sigma|^2 (Eq 2)."""
     run = plant_fmu.open("ME")
     try:
-        x = np.array([1, 2, 3, 0, 0, 0, 0.3, -0.9, 0.4, 1, 2, 3], float)  # |sigma| = 1.03
+        x = np.array([1, 2, 3, 0, 0, 0, 0.3, -0.9, 0.4, 1, 2, 3, 0.5, 1, 1.5, 2],
+                     float)  # |sigma| = 1.03
         for sigma, want_event in (([0.3, -0.9, 0.4], True), ([0.3, -0.8, 0.4], False),
                                   ([0.0, 1.0, 0.0], False)):
             x[6:9] = sigma
-            run.fmu.setContinuousStates((ctypes.c_double * 12)(*x), 12)
+            run.fmu.setContinuousStates((ctypes.c_double * NX)(*x), NX)
             event, terminate = run.fmu.completedIntegratorStep()
             assert (event, terminate) == (want_event, False), sigma
             run.fmu.enterEventMode()
@@ -273,7 +278,7 @@ def test_motor_limits_clip_each_motor(plant_fmu):
     limits on equal the unlimited model at the thrusts clipped here."""
     F_raw = np.array([-1.0, 10.0, 2.0, 3.0])
     F_clip = np.clip(F_raw, 0.0, max_thrust())
-    x = np.array([0, 0, 5, 0.1, 0, 0, *SIGMA_TILT, 0.5, -1.0, 2.0])
+    x = np.array([0, 0, 5, 0.1, 0, 0, *SIGMA_TILT, 0.5, -1.0, 2.0, 0, 0, 0, 0])
     ode = registry.get("plant_ode")
 
     def model(F, limits):
@@ -303,6 +308,10 @@ def _random_params(rng, i):
              r=rng.uniform(1.5, 5), J_1=rng.uniform(2e-3, 2e-2), J_2=rng.uniform(2e-3, 2e-2),
              J_3=rng.uniform(2e-3, 2e-2), g=rng.uniform(0, 12),
              use_motor_limits=int(rng.integers(0, 2)))
+    if i % 2:  # the realistic vehicle, its terms drawn (motor lag, drag, model error)
+        p.update(tau_motor=rng.uniform(0.005, 0.1), drag_xy=rng.uniform(0, 0.3),
+                 drag_z=rng.uniform(0, 0.3), mass_error=rng.uniform(-0.3, 0.3),
+                 inertia_error=rng.uniform(-0.3, 0.3))
     return p
 
 
@@ -310,7 +319,7 @@ def _random_point(rng):
     axis = rng.normal(size=3)
     sigma = axis / np.linalg.norm(axis) * rng.uniform(0, 1)
     x = np.concatenate([rng.uniform(-10, 10, 3), rng.uniform(-5, 5, 3), sigma,
-                        rng.uniform(-10, 10, 3)])
+                        rng.uniform(-10, 10, 3), rng.uniform(0, 5, 4)])
     u = np.concatenate([rng.uniform(-2, 8, 4), rng.uniform(-1, 1, 3), rng.uniform(-0.1, 0.1, 3)])
     return x, u
 
@@ -346,8 +355,8 @@ def test_three_implementations_agree(plant_fmu, record_property):
                 a = np.asarray(f_ca(x, u, pvec)).ravel()
                 c = f_c(x, u, pvec)
                 _me_set(run, x, u)
-                dx = (ctypes.c_double * 12)()
-                run.fmu.getDerivatives(dx, 12)
+                dx = (ctypes.c_double * NX)()
+                run.fmu.getDerivatives(dx, NX)
                 m = np.array(dx[:])
                 # der(...) variables by name give the same numbers
                 assert np.array_equal(run.get(plant_fmu.derivatives), m)
@@ -418,16 +427,17 @@ def test_directional_derivatives_are_exact(plant_fmu, record_property):
     record_property("jvp_vs_jacobian", worst)
 
 
-@pytest.mark.parametrize("n_substeps", [1, 4])
-def test_cosimulation_equals_plant_step(plant_fmu, n_substeps, record_property):
+@pytest.mark.parametrize("n_substeps, real", [(1, {}), (4, {}), (4, REALISTIC)],
+                         ids=["1", "4", "4-realistic"])
+def test_cosimulation_equals_plant_step(plant_fmu, n_substeps, real, record_property):
     """N doStep calls = N x n_substeps applications of plant_step with
     h / n_substeps, evaluated in Python by CasADi, through MRP switches."""
     h, N = 0.01, 100
-    x0 = np.array([1, 2, 3, 0.5, -0.3, 0.2, 0.0, 0.95, 0.1, 1.0, 8.0, -2.0])
+    x0 = np.array([1, 2, 3, 0.5, -0.3, 0.2, 0.0, 0.95, 0.1, 1.0, 8.0, -2.0, 2, 0, 1, 0.5])
     u = np.array([1.2, 0.7, 1.5, 0.9, 0.05, -0.1, 0.02, 1e-3, -2e-3, 5e-4])
     step = registry.get("plant_step")
-    pvec = params.vector({"n_substeps": n_substeps})
-    run = plant_fmu.open("CS", n_substeps=n_substeps, **dict(zip(STATES, x0)),
+    pvec = params.vector({"n_substeps": n_substeps, **real})
+    run = plant_fmu.open("CS", n_substeps=n_substeps, **real, **dict(zip(STATES, x0)),
                          **dict(zip(INPUTS, u)))
     try:
         X = simulate_cs(run, N, h)

@@ -27,8 +27,10 @@ from mrpquad.sim import flight, metrics, scenarios, trajectories
 from mrpquad.sim.scenarios import Scenario
 
 DEFAULTS = params.defaults()
-STATES = ["p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3",
-          "omega_1", "omega_2", "omega_3"]
+RIGID = ["p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3",
+         "omega_1", "omega_2", "omega_3"]
+#: the plant's states: the rigid body (what the controller measures) and the motors
+STATES = RIGID + ["F_act_1", "F_act_2", "F_act_3", "F_act_4"]
 MOTORS = ["F_1", "F_2", "F_3", "F_4"]
 #: the FMU contract (README), "The two FMUs": the Quadrotor FMU's names, written out here
 #: (not derived from the model) so that a change of the contract fails a test
@@ -42,13 +44,15 @@ CONTROL_OUT = (MOTORS + ["f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y",
                          "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery"])
 OUTPUTS = STATES + CONTROL_OUT
 PLANT_PARAMS = ["m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits",
-                "n_substeps"]
+                "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps"]
 #: every gain the controller uses (Section IV-VII and the project's choices)
 GAINS = ["K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "L",
          "L_r", "alpha", "cone_angle",
          # the limits-aware variant (issue 5, model/variant.py)
          "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain",
-         "flip_lead_time", "flip_thrust_gain", "handover_tilt", "handover_rate", "handover_vz"]
+         "flip_lead_time", "flip_thrust_gain", "handover_tilt", "handover_rate", "handover_vz",
+         # ... and its awareness of the motor lag (issue 11)
+         "lag_response_time", "flip_lag_lead"]
 SWITCHES = ["use_recovery", "attitude_source", "use_exact_feedforward", "controller_variant"]
 #: names the FMU contract (README) announces that do not exist yet (allowed, not required): none left
 FUTURE_PARAMS: set[str] = set()
@@ -72,7 +76,7 @@ def requests(log, n=None):
     vals = {k: log.values[k] for k in params.NAMES}
     p_flight = params.vector(vals)
     p_raw = params.vector({**vals, "use_motor_limits": 0})
-    X = columns(log, STATES)
+    X = columns(log, RIGID)
     U = log.inputs[:log.n_done][:, [flight.INPUT_NAMES.index(n) for n in INPUTS]]
     h = log.t[1] - log.t[0]
     n = log.n_done - 1 if n is None else min(n, log.n_done - 1)
@@ -147,7 +151,10 @@ def test_variables_are_the_contract(quadrotor_fmu):
 
 
 # ============================================================ three implementations
-PAPER_X0 = np.array([2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * math.pi, 0], float)
+PAPER_X0 = np.array([2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * math.pi, 0, 0, 0, 0, 0], float)
+#: the realistic vehicle (issue 11): motor lag, drag, model error
+REALISTIC = {"tau_motor": 0.04, "drag_xy": 0.1, "drag_z": 0.05, "mass_error": 0.1,
+             "inertia_error": -0.1}
 
 
 def _random_params(rng, n_substeps: int) -> dict:
@@ -160,14 +167,18 @@ def _random_params(rng, n_substeps: int) -> dict:
         lambda_2=u(1, 4), zeta=u(0.6, 1.5), omega_n=u(5, 20), K_r=u(2, 8), Q_r=u(1, 3),
         K_I=u(1e-3, 1e-2), use_exact_feedforward=int(rng.integers(0, 2)),
         alpha=u(0.05, 0.9), cone_angle=u(10, 60), use_recovery=1,
-        attitude_source=int(rng.integers(0, 2)))
+        attitude_source=int(rng.integers(0, 2)),
+        # either law, and the realistic vehicle's terms (motor lag for half the draws)
+        controller_variant=int(rng.integers(0, 2)),
+        tau_motor=u(0.005, 0.08) * int(rng.integers(0, 2)), drag_xy=u(0, 0.3),
+        drag_z=u(0, 0.3), mass_error=u(-0.2, 0.2), inertia_error=u(-0.2, 0.2))
 
 
 def _random_state(rng) -> np.ndarray:
     axis = rng.normal(size=3)
     sigma = axis / np.linalg.norm(axis) * rng.uniform(0.2, 1.0)  # 45..180 deg
     return np.concatenate([rng.uniform(-5, 5, 3), rng.uniform(-2, 2, 3), sigma,
-                           rng.uniform(-3, 3, 3)])
+                           rng.uniform(-3, 3, 3), rng.uniform(0, 3, 4)])
 
 
 def _inputs_paper(t):
@@ -178,9 +189,9 @@ def _inputs_paper(t):
 
 def _run_fmu(q, values, x0, h, N, inputs_at):
     """N doStep calls from x0; ``inputs_at(k, x_k)`` gives the 21 inputs of step k.
-    Returns the states (N+1, 12), the controller outputs read at each
+    Returns the states (N+1, 16), the controller outputs read at each
     communication point t_k after the inputs of t_k were set: the sample held
-    over step k (N, 31 - 12), and the inputs used (N, 21)."""
+    over step k (N, 35 - 16), and the inputs used (N, 21)."""
     run = q.open(**values, **dict(zip(STATES, x0)))
     try:
         X, Y, U = [run.get(STATES)], [], []
@@ -203,7 +214,8 @@ def _replay(control_sample, plant_step, x0, U, p, h, n_sub):
     x, xc = np.array(x0, float), controller.start()
     X, Y = [x], []
     for u in U:
-        F, xc_next, y = (np.asarray(a, float).ravel() for a in control_sample(xc, x, u, p, h))
+        F, xc_next, y = (np.asarray(a, float).ravel()
+                         for a in control_sample(xc, x[:12], u, p, h))  # the rigid body
         up = plant.INPUTS.assemble(F=F, d=closed_loop.INPUTS.get(u, "d"),
                                    tau_d=closed_loop.INPUTS.get(u, "tau_d"))
         for _ in range(n_sub):
@@ -224,6 +236,10 @@ THREE_WAY_CASES = {
     # and hands over within the 0.3 s compared
     "paper, 1 substep, limits off": dict(kind="paper", n_substeps=1, limits=0, h=1e-3, N=300),
     "paper, 3 substeps, limits on": dict(kind="paper", n_substeps=3, limits=1, h=1e-3, N=300),
+    # the realistic vehicle flown by the variant: motor lag, drag, model error
+    "realistic, variant 1, 2 substeps": dict(kind="paper", n_substeps=2, limits=1, h=1e-3,
+                                             N=300, values={**REALISTIC,
+                                                            "controller_variant": 1}),
     "random 1, 1 substep": dict(kind="random", n_substeps=1, seed=11, h=1e-3, N=250),
     "random 2, 3 substeps": dict(kind="random", n_substeps=3, seed=12, h=2e-3, N=150),
     "random 3, 3 substeps": dict(kind="random", n_substeps=3, seed=13, h=1e-3, N=250),
@@ -239,7 +255,7 @@ def test_three_implementations_agree(quadrotor_fmu, case, record_property):
     h, N, n_sub = spec["h"], spec["N"], spec["n_substeps"]
     if spec["kind"] == "paper":
         values = {"use_motor_limits": spec["limits"], "n_substeps": n_sub,
-                  "attitude_source": 0, "use_recovery": 1}
+                  "attitude_source": 0, "use_recovery": 1, **spec.get("values", {})}
         x0 = PAPER_X0
         U_all = _inputs_paper(np.arange(N) * h)
 
@@ -308,8 +324,8 @@ def test_control_sample_c_equals_casadi_at_random_controller_states(record_prope
         xc = XC.replace(xc, sigma_c=s_c * 0.9 / max(1.0, np.linalg.norm(s_c)))  # in the ball
         u = rng.normal(size=closed_loop.NU)
         h = rng.uniform(1e-4, 1e-2)
-        a = [np.asarray(o, float).ravel() for o in f_ca(xc, x, u, p, h)]
-        c = [np.asarray(o, float).ravel() for o in f_c(xc, x, u, p, h)]
+        a = [np.asarray(o, float).ravel() for o in f_ca(xc, x[:12], u, p, h)]
+        c = [np.asarray(o, float).ravel() for o in f_c(xc, x[:12], u, p, h)]
         for oa, oc in zip(a, c):
             assert np.all(np.isfinite(oa))
             worst = max(worst, float(np.max(np.abs(oa - oc) / (1 + np.abs(oa)))))

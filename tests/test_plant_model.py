@@ -9,7 +9,11 @@ The reference is an independent numpy implementation of the quadrotor:
   ``r_i x F_i e3`` for the torque, plus the yaw moment ``c [1, -1, 1, -1] F``;
 * Euler's equations written component by component;
 * the MRP rate obtained by differentiating SciPy's ``as_mrp`` of the rotated
-  attitude (central difference), on the MRP set of the state.
+  attitude (central difference), on the MRP set of the state;
+* the realistic vehicle's terms (issue 11) from their definitions: the true mass
+  ``m (1 + mass_error)`` and inertia ``J_i (1 + inertia_error)``, the drag force
+  rotated into body axes and back with SciPy, the motor lag's closed-form response
+  ``F_lim + (F_act - F_lim) exp(-t / tau_motor)``.
 """
 from __future__ import annotations
 
@@ -65,8 +69,9 @@ def wrench_ref(F, pd):
 
 
 def euler_rhs(omega, tau, pd):
-    """Euler's equations for principal axes, component by component."""
-    J1, J2, J3 = pd["J_1"], pd["J_2"], pd["J_3"]
+    """Euler's equations for principal axes, component by component (true inertia)."""
+    k = 1.0 + pd["inertia_error"]
+    J1, J2, J3 = pd["J_1"] * k, pd["J_2"] * k, pd["J_3"] * k
     w1, w2, w3 = omega
     return np.array([
         ((J2 - J3) * w2 * w3 + tau[0]) / J1,
@@ -110,27 +115,52 @@ def sigma_dot_ref(sigma, omega):
     return (sp - sm) / (2 * h) * (big * wn)
 
 
+def drag_ref(A, v, pd):
+    """Drag force in I: the velocity in body axes ``A' v`` times the coefficients,
+    rotated back by ``A`` (body to inertial)."""
+    c = np.array([pd["drag_xy"], pd["drag_xy"], pd["drag_z"]])
+    return -A @ (c * (A.T @ v))
+
+
+def thrust_ref(F_act, F, pd, t=0.0):
+    """The motors' thrust t seconds after the state F_act with the command F held:
+    the command (limited) itself without lag, else the closed-form lag response."""
+    F_lim = applied_thrust_ref(F, pd)
+    tau_m = pd["tau_motor"]
+    if tau_m == 0:
+        return F_lim
+    return F_lim + (np.asarray(F_act, float) - F_lim) * np.exp(-t / tau_m)
+
+
 def ode_ref(x, u, pd):
-    """Independent right-hand side; returns (p_dot, v_dot, omega_dot)."""
-    v, sigma, omega = x[3:6], x[6:9], x[9:12]
+    """Independent right-hand side; returns (p_dot, v_dot, omega_dot, F_act_dot)."""
+    v, sigma, omega, F_act = x[3:6], x[6:9], x[9:12], x[12:16]
     F, d, tau_d = u[0:4], u[4:7], u[7:10]
-    _, f_B, tau = wrench_ref(F, pd)
-    body_z = Rotation.from_mrp(sigma).apply(E3)  # body z axis in I
-    v_dot = -pd["g"] * E3 + f_B / pd["m"] * body_z + d / pd["m"]
+    m_t = pd["m"] * (1.0 + pd["mass_error"])
+    _, f_B, tau = wrench_ref(thrust_ref(F_act, F, pd), {**pd, "use_motor_limits": 0})
+    A = Rotation.from_mrp(sigma).as_matrix()
+    v_dot = -pd["g"] * E3 + (f_B * A[:, 2] + d + drag_ref(A, v, pd)) / m_t
     omega_dot = euler_rhs(omega, tau + tau_d, pd)
-    return v, v_dot, omega_dot
+    if pd["tau_motor"] > 0:
+        F_dot = (applied_thrust_ref(F, pd) - F_act) / pd["tau_motor"]
+    else:
+        F_dot = np.zeros(4)  # no lag: the state carries no dynamics (Model Exchange)
+    return v, v_dot, omega_dot, F_dot
 
 
-def matrix_ode_rhs(u, pd):
-    """RHS of the independent ODE in [p, v, A (row-major), omega] form."""
+def matrix_ode_rhs(u, pd, F_act0=np.zeros(4)):
+    """RHS of the independent ODE in [p, v, A (row-major), omega] form; the motors'
+    thrust in closed form from ``F_act0`` at t = 0."""
     F, d, tau_d = u[0:4], u[4:7], u[7:10]
-    _, f_B, tau = wrench_ref(F, pd)
+    m_t = pd["m"] * (1.0 + pd["mass_error"])
+    unlimited = {**pd, "use_motor_limits": 0}
 
-    def rhs(_t, z):
+    def rhs(t, z):
         v, A, omega = z[3:6], z[6:15].reshape(3, 3), z[15:18]
+        _, f_B, tau = wrench_ref(thrust_ref(F_act0, F, pd, t), unlimited)
         w1, w2, w3 = omega
         Sw = np.array([[0.0, -w3, w2], [w3, 0.0, -w1], [-w2, w1, 0.0]])
-        v_dot = -pd["g"] * E3 + f_B / pd["m"] * A[:, 2] + d / pd["m"]
+        v_dot = -pd["g"] * E3 + (f_B * A[:, 2] + d + drag_ref(A, v, pd)) / m_t
         return np.concatenate([v, v_dot, (A @ Sw).ravel(),
                                euler_rhs(omega, tau + tau_d, pd)])
     return rhs
@@ -138,7 +168,7 @@ def matrix_ode_rhs(u, pd):
 
 def integrate_ref(x0, u, pd, T):
     z0 = np.concatenate([x0[0:6], Rotation.from_mrp(x0[6:9]).as_matrix().ravel(), x0[9:12]])
-    sol = solve_ivp(matrix_ode_rhs(u, pd), (0.0, T), z0, method="DOP853",
+    sol = solve_ivp(matrix_ode_rhs(u, pd, x0[12:16]), (0.0, T), z0, method="DOP853",
                     rtol=1e-12, atol=1e-13)
     assert sol.success
     z = sol.y[:, -1]
@@ -160,8 +190,9 @@ def _check_ode(x, u, p):
     pd = pdict(p)
     xdot = ode(x, u, p)
     assert np.all(np.isfinite(xdot))
-    v, v_dot, omega_dot = ode_ref(x, u, pd)
+    v, v_dot, omega_dot, F_dot = ode_ref(x, u, pd)
     assert_allclose(xdot[0:3], v, rtol=0, atol=0)
+    assert_allclose(xdot[12:16], F_dot, rtol=1e-14, atol=1e-14 * np.abs(F_dot).max())
     # O(10..100) accelerations from a handful of flops on both sides.
     assert_allclose(xdot[3:6], v_dot, rtol=1e-12, atol=1e-12)
     assert_allclose(xdot[9:12], omega_dot, rtol=1e-11, atol=1e-9)
@@ -175,7 +206,8 @@ def _check_ode(x, u, p):
 
 @SETTINGS
 @given(states, inputs, limit_flags)
-@example(np.r_[2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * np.pi, 0.0], np.r_[1, 1, 1, 1, 0, 0, 0, 0, 0, 0.0], 1)
+@example(np.r_[2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * np.pi, 0.0, np.zeros(4)],
+         np.r_[1, 1, 1, 1, 0, 0, 0, 0, 0, 0.0], 1)
 def test_plant_ode_vs_independent(x, u, lim):
     _check_ode(x, u, params.vector({"use_motor_limits": lim}))
 
@@ -183,7 +215,7 @@ def test_plant_ode_vs_independent(x, u, lim):
 @SETTINGS
 @given(states, inputs, param_vectors)
 # found by hypothesis: a subnormal body rate (the reference's step was infinite)
-@example(np.r_[0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 5e-324, 0.0], np.zeros(10),
+@example(np.r_[0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 5e-324, 0.0, np.zeros(4)], np.zeros(10),
          params.vector({"use_motor_limits": 0, "m": 1.0, "d": 0.5, "c": 0.0, "r": 2.0,
                         "J_1": 0.015625, "J_2": 0.015625, "J_3": 0.015625, "g": 0.0}))
 def test_plant_ode_vs_independent_parameters(x, u, p):
@@ -197,7 +229,7 @@ def test_plant_ode_motor_limits_matter(lim):
     p = params.vector({"use_motor_limits": lim})
     pd = pdict(p)
     Fmax = pd["r"] * pd["m"] * pd["g"] / 4
-    x = np.zeros(12)
+    x = np.zeros(16)
     u = np.r_[2 * Fmax, -1.0, 0.5 * Fmax, 3 * Fmax, np.zeros(6)]
     xdot = ode(x, u, p)
     F_used = np.clip(u[:4], 0, Fmax) if lim else u[:4]
@@ -250,7 +282,7 @@ def test_mixer_clipping(lim):
 # --------------------------------------------------------------------------
 # plant_ode_jvp
 # --------------------------------------------------------------------------
-_x = ca.MX.sym("x", 12)
+_x = ca.MX.sym("x", 16)
 _u = ca.MX.sym("u", 10)
 _p = ca.MX.sym("p", params.NP)
 _xu = ca.vertcat(_x, _u)
@@ -266,9 +298,11 @@ smooth_thrusts = thrusts.filter(
 @given(states.filter(lambda x: np.linalg.norm(x[6:9]) <= 10.0),
        st.builds(lambda F, d, t: np.concatenate([F, d, t]),
                  smooth_thrusts, vec(-2.0, 2.0), vec(-0.1, 0.1)),
-       vec(-1.0, 1.0, 12), vec(-1.0, 1.0, 10), limit_flags)
-def test_plant_ode_jvp(x, u, dx, du, lim):
-    p = params.vector({"use_motor_limits": lim})
+       vec(-1.0, 1.0, 16), vec(-1.0, 1.0, 10), limit_flags,
+       st.sampled_from([{}, {"tau_motor": 0.03, "drag_xy": 0.2, "drag_z": 0.1,
+                             "mass_error": 0.1, "inertia_error": -0.2}]))
+def test_plant_ode_jvp(x, u, dx, du, lim, real):
+    p = params.vector({"use_motor_limits": lim, **real})
     jvp = np.array(JVP(x, u, p, dx, du)).ravel()
     ref_ad = np.array(JAC(x, u, p)) @ np.r_[dx, du]
     scale = 1.0 + np.abs(ref_ad).max()
@@ -286,7 +320,8 @@ def test_plant_ode_jvp(x, u, dx, du, lim):
 # --------------------------------------------------------------------------
 # plant_step: RK4 order
 # --------------------------------------------------------------------------
-X0 = np.r_[0.5, -0.3, 2.0, 1.0, -0.5, 0.2, 0.1, -0.2, 0.05, 2.0, -1.0, 1.5]
+X0 = np.r_[0.5, -0.3, 2.0, 1.0, -0.5, 0.2, 0.1, -0.2, 0.05, 2.0, -1.0, 1.5,
+           1.1, 0.2, 3.0, 0.7]  # motor thrusts (used with tau_motor > 0)
 #: thrusts inside the limits (r m g / 4 = 4.02 N at the defaults)
 U_IN = np.r_[1.3, 0.9, 1.2, 0.8, 0.3, -0.2, 0.1, 0.01, -0.02, 0.005]
 #: thrusts outside the limits on both sides: applied [4.02, 0, 4.02, 0] with limits
@@ -313,10 +348,19 @@ def _error(x, ref):
                np.abs(x[9:12] - w_r).max())
 
 
-@pytest.mark.parametrize("lim, u, T", [(0, U_IN, 0.5), (1, U_IN, 0.5), (1, U_OUT, 0.3)],
-                         ids=["no-limits", "limits-inside", "limits-outside"])
-def test_plant_step_rk4_order(lim, u, T):
-    p = params.vector({"use_motor_limits": lim})
+REALISTIC = {"tau_motor": 0.05, "drag_xy": 0.1, "drag_z": 0.05, "mass_error": 0.1,
+             "inertia_error": -0.1}
+
+
+@pytest.mark.parametrize("lim, u, T, real", [(0, U_IN, 0.5, {}), (1, U_IN, 0.5, {}),
+                                             (1, U_OUT, 0.3, {}), (1, U_OUT, 0.3, REALISTIC),
+                                             (0, U_IN, 0.3, REALISTIC)],
+                         ids=["no-limits", "limits-inside", "limits-outside",
+                              "realistic-outside", "realistic-no-limits"])
+def test_plant_step_rk4_order(lim, u, T, real):
+    """RK4 order of plant_step against the independent solution; with motor lag the
+    thrust is the closed-form response at the stage times, so the order is kept."""
+    p = params.vector({"use_motor_limits": lim, **real})
     ref = integrate_ref(X0, u, pdict(p), T)
     errs = []
     for n in (20, 40, 80):
@@ -335,7 +379,7 @@ def test_plant_step_rk4_order(lim, u, T):
 def test_plant_step_switches_to_short_set():
     """A step that crosses |sigma| = 1 returns the shadow, same attitude."""
     p = params.vector()
-    x0 = np.r_[np.zeros(6), 0.0, 0.999, 0.0, 0.0, 5.0, 0.0]
+    x0 = np.r_[np.zeros(6), 0.0, 0.999, 0.0, 0.0, 5.0, 0.0, np.zeros(4)]
     u = np.zeros(10)
     h = 1e-3
     x1 = step(x0, u, p, h)
@@ -360,9 +404,10 @@ def _invariants(x, p):
 @SETTINGS
 @given(states, param_vectors)
 def test_plant_invariants_definition(x, p):
-    """H_I and E_rot against SciPy: A J omega and 1/2 sum J_i omega_i^2."""
+    """H_I and E_rot against SciPy: A J omega and 1/2 sum J_i omega_i^2 (the true
+    inertia J_i (1 + inertia_error))."""
     pd = pdict(p)
-    J = np.array([pd["J_1"], pd["J_2"], pd["J_3"]])
+    J = np.array([pd["J_1"], pd["J_2"], pd["J_3"]]) * (1 + pd["inertia_error"])
     w = x[9:12]
     H, E = _invariants(x, p)
     assert_allclose(H, Rotation.from_mrp(x[6:9]).apply(J * w), rtol=1e-12, atol=1e-15)
@@ -380,7 +425,7 @@ def test_plant_invariants_conserved_intermediate_axis(g):
     """
     p = params.vector({"g": g})
     pd = pdict(p)
-    x = np.r_[np.zeros(6), 0.0, 0.0, 0.0, 0.01, 5.0, 0.01]
+    x = np.r_[np.zeros(6), 0.0, 0.0, 0.0, 0.01, 5.0, 0.01, np.zeros(4)]
     u = np.zeros(10)
     H0, E0 = _invariants(x, p)
     switches = 0
@@ -403,7 +448,8 @@ def test_plant_invariants_conserved_intermediate_axis(g):
     assert max_dE < 1e-11, max_dE
     # The trajectory itself matches the independent matrix-ODE solution
     # (measured 2e-12; the instability amplifies errors by ~e^(1.4 t) = 16).
-    ref = integrate_ref(np.r_[np.zeros(6), 0.0, 0.0, 0.0, 0.01, 5.0, 0.01], u, pd, 2.0)
+    ref = integrate_ref(np.r_[np.zeros(6), 0.0, 0.0, 0.0, 0.01, 5.0, 0.01, np.zeros(4)], u, pd,
+                        2.0)
     assert _error(x, ref) < 1e-9
     # free fall of the centre of mass: z = -g t^2 / 2
     assert_allclose(x[2], -0.5 * g * 2.0**2, rtol=1e-12, atol=1e-12)

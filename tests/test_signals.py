@@ -109,7 +109,10 @@ def test_offset_select_extract():
 def test_model_layouts_are_the_contract():
     """The vectors the FMUs expose, in the order of the names contract (DESIGN.md)."""
     assert plant.STATES.names == ("p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1",
-                                  "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3")
+                                  "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3",
+                                  "F_act_1", "F_act_2", "F_act_3", "F_act_4")
+    # the controller measures the rigid body, the start of the plant state
+    assert plant.STATES.offset(plant.RIGID_BODY) == 0 and len(plant.RIGID_BODY) == 12
     assert plant.INPUTS.names == ("F_1", "F_2", "F_3", "F_4", "d_x", "d_y", "d_z",
                                   "tau_d_1", "tau_d_2", "tau_d_3")
     assert closed_loop.INPUTS.names == (
@@ -143,7 +146,8 @@ def _shuffled(layout: Layout, rng) -> Layout:
 
 
 #: every layout that the sampled controller and the closed-loop sample read or write
-SHUFFLED = [(plant, "STATES"), (control, "REFERENCE"), (controller, "STATES"),
+SHUFFLED = [(plant, "STATES"), (plant, "RIGID_BODY"), (control, "REFERENCE"),
+            (controller, "STATES"),
             (controller, "ESTIMATE"), (controller, "OUTPUTS"), (closed_loop, "INPUTS"),
             (closed_loop, "OUTPUTS")]
 
@@ -155,16 +159,19 @@ def _named_run(n_steps=25):
     xc, x = ca.SX.sym("xc", len(controller.STATES)), ca.SX.sym("x", plant.NX)
     u, h = ca.SX.sym("u", closed_loop.NU), ca.SX.sym("h")
     sample = ca.Function("sample", [xc, x, u, P.p, h],
-                         list(closed_loop.control_sample(xc, x, u, P, h)))
+                         list(closed_loop.control_sample(xc, plant.STATES.extract(
+                             x, plant.RIGID_BODY), u, P, h)))
     up = ca.SX.sym("up", plant.NU)
     step = ca.Function("step", [x, up, P.p, h], [plant.step(x, up, P, h)])
     rng = np.random.default_rng(11)
     named = []
     for variant, sigma0 in ((0, [0.1, 0.9, -0.2]), (1, [0.1, 0.9, -0.2]), (0, [0.1, 0, 0]),
                             (1, [0.05, -0.1, 0.2])):  # inverted (recovery) and upright
-        p = params.vector({"controller_variant": variant, "use_motor_limits": 1})
+        # with motor lag, drag and model error: every part of the state moves
+        p = params.vector({"controller_variant": variant, "use_motor_limits": 1,
+                           "tau_motor": 0.03, "drag_xy": 0.1, "mass_error": 0.1})
         x_named = {"p": [0.0, 0.0, 10.0], "v": [0.5, -0.2, 0.0], "sigma": sigma0,
-                   "omega": [0.3, 6.0, -1.0]}
+                   "omega": [0.3, 6.0, -1.0], "F_act": [0.5, 1.0, 1.5, 2.0]}
         xv = plant.STATES.assemble(x_named)
         xcv = controller.start()
         for _ in range(n_steps):

@@ -79,6 +79,7 @@ def test_fmus_follow_from_the_group():
     assert {p.group for p in params.PARAMS} == set(params.GROUP_FMUS)
     plant_names = [p.name for p in params.for_fmu("QuadrotorPlant")]
     assert plant_names == ["m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits",
+                           "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error",
                            "n_substeps"]
     quad = {p.name for p in params.for_fmu("Quadrotor")}
     assert set(plant_names) <= quad and {"K_p", "L", "controller_variant"} <= quad

@@ -60,7 +60,7 @@ def fns():
     P = symbols()
     sx = ca.SX.sym
     f, tau, s, w, vz = sx("f"), sx("tau", 3), sx("s", 3), sx("w", 3), sx("vz")
-    xc, x, h = sx("xc", len(controller.STATES)), sx("x", plant.NX), sx("h")
+    xc, x, h = sx("xc", len(controller.STATES)), sx("x", len(plant.RIGID_BODY)), sx("h")
     est, ref = sx("est", len(controller.ESTIMATE)), sx("ref", len(control.REFERENCE))
     f_fl, tau_fl, k, theta = variant.flip_command(s, w, vz, P)
     K_r, Q = variant.retuned_gains(P)

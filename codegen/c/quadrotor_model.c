@@ -63,6 +63,8 @@ FmuStatus model_initialize(Instance *inst) {
 }
 
 int model_sample(Instance *inst, double h) {
+    /* the controller measures the rigid body p, v, sigma, omega: the first entries of
+     * x (codegen checks the layout), not the motors' actual thrusts F_act */
     double F[N_MOTORS];
     const double *arg[MRPQUAD_CONTROL_SAMPLE_SZ_ARG] = {inst->z, inst->x, inst->u, inst->p, &h};
     double *res[MRPQUAD_CONTROL_SAMPLE_SZ_RES] = {F, inst->z_next, inst->y};

@@ -17,89 +17,100 @@ static const VarInfo REAL_VARS[FMU_MAX1(N_REAL_VARS)] = {
     {"omega_1", KIND_STATE, 9}, /* vr 9 */
     {"omega_2", KIND_STATE, 10}, /* vr 10 */
     {"omega_3", KIND_STATE, 11}, /* vr 11 */
-    {"p_d_x", KIND_INPUT, 0}, /* vr 12 */
-    {"p_d_y", KIND_INPUT, 1}, /* vr 13 */
-    {"p_d_z", KIND_INPUT, 2}, /* vr 14 */
-    {"v_d_x", KIND_INPUT, 3}, /* vr 15 */
-    {"v_d_y", KIND_INPUT, 4}, /* vr 16 */
-    {"v_d_z", KIND_INPUT, 5}, /* vr 17 */
-    {"a_d_x", KIND_INPUT, 6}, /* vr 18 */
-    {"a_d_y", KIND_INPUT, 7}, /* vr 19 */
-    {"a_d_z", KIND_INPUT, 8}, /* vr 20 */
-    {"sigma_hat_1", KIND_INPUT, 9}, /* vr 21 */
-    {"sigma_hat_2", KIND_INPUT, 10}, /* vr 22 */
-    {"sigma_hat_3", KIND_INPUT, 11}, /* vr 23 */
-    {"omega_hat_1", KIND_INPUT, 12}, /* vr 24 */
-    {"omega_hat_2", KIND_INPUT, 13}, /* vr 25 */
-    {"omega_hat_3", KIND_INPUT, 14}, /* vr 26 */
-    {"d_x", KIND_INPUT, 15}, /* vr 27 */
-    {"d_y", KIND_INPUT, 16}, /* vr 28 */
-    {"d_z", KIND_INPUT, 17}, /* vr 29 */
-    {"tau_d_1", KIND_INPUT, 18}, /* vr 30 */
-    {"tau_d_2", KIND_INPUT, 19}, /* vr 31 */
-    {"tau_d_3", KIND_INPUT, 20}, /* vr 32 */
-    {"F_1", KIND_OUTPUT, 0}, /* vr 33 */
-    {"F_2", KIND_OUTPUT, 1}, /* vr 34 */
-    {"F_3", KIND_OUTPUT, 2}, /* vr 35 */
-    {"F_4", KIND_OUTPUT, 3}, /* vr 36 */
-    {"f_B", KIND_OUTPUT, 4}, /* vr 37 */
-    {"tau_1", KIND_OUTPUT, 5}, /* vr 38 */
-    {"tau_2", KIND_OUTPUT, 6}, /* vr 39 */
-    {"tau_3", KIND_OUTPUT, 7}, /* vr 40 */
-    {"d_hat_x", KIND_OUTPUT, 8}, /* vr 41 */
-    {"d_hat_y", KIND_OUTPUT, 9}, /* vr 42 */
-    {"d_hat_z", KIND_OUTPUT, 10}, /* vr 43 */
-    {"tau_d_hat_1", KIND_OUTPUT, 11}, /* vr 44 */
-    {"tau_d_hat_2", KIND_OUTPUT, 12}, /* vr 45 */
-    {"tau_d_hat_3", KIND_OUTPUT, 13}, /* vr 46 */
-    {"sigma_c_1", KIND_OUTPUT, 14}, /* vr 47 */
-    {"sigma_c_2", KIND_OUTPUT, 15}, /* vr 48 */
-    {"sigma_c_3", KIND_OUTPUT, 16}, /* vr 49 */
-    {"phi", KIND_OUTPUT, 17}, /* vr 50 */
-    {"recovery", KIND_OUTPUT, 18}, /* vr 51 */
-    {"m", KIND_PARAM, 0}, /* vr 52 */
-    {"d", KIND_PARAM, 1}, /* vr 53 */
-    {"c", KIND_PARAM, 2}, /* vr 54 */
-    {"r", KIND_PARAM, 3}, /* vr 55 */
-    {"J_1", KIND_PARAM, 4}, /* vr 56 */
-    {"J_2", KIND_PARAM, 5}, /* vr 57 */
-    {"J_3", KIND_PARAM, 6}, /* vr 58 */
-    {"g", KIND_PARAM, 7}, /* vr 59 */
-    {"L", KIND_PARAM, 10}, /* vr 60 */
-    {"L_r", KIND_PARAM, 11}, /* vr 61 */
-    {"K_p", KIND_PARAM, 12}, /* vr 62 */
-    {"K_d", KIND_PARAM, 13}, /* vr 63 */
-    {"lambda_1", KIND_PARAM, 14}, /* vr 64 */
-    {"lambda_2", KIND_PARAM, 15}, /* vr 65 */
-    {"zeta", KIND_PARAM, 16}, /* vr 66 */
-    {"omega_n", KIND_PARAM, 17}, /* vr 67 */
-    {"K_r", KIND_PARAM, 18}, /* vr 68 */
-    {"Q_r", KIND_PARAM, 19}, /* vr 69 */
-    {"K_I", KIND_PARAM, 20}, /* vr 70 */
-    {"alpha", KIND_PARAM, 22}, /* vr 71 */
-    {"cone_angle", KIND_PARAM, 23}, /* vr 72 */
-    {"att_bandwidth", KIND_PARAM, 35}, /* vr 73 */
-    {"att_damping", KIND_PARAM, 36}, /* vr 74 */
-    {"flip_braking", KIND_PARAM, 37}, /* vr 75 */
-    {"flip_tilt_gain", KIND_PARAM, 38}, /* vr 76 */
-    {"flip_rate_gain", KIND_PARAM, 39}, /* vr 77 */
-    {"flip_lead_time", KIND_PARAM, 40}, /* vr 78 */
-    {"flip_thrust_gain", KIND_PARAM, 41}, /* vr 79 */
-    {"handover_tilt", KIND_PARAM, 42}, /* vr 80 */
-    {"handover_rate", KIND_PARAM, 43}, /* vr 81 */
-    {"handover_vz", KIND_PARAM, 44}, /* vr 82 */
+    {"F_act_1", KIND_STATE, 12}, /* vr 12 */
+    {"F_act_2", KIND_STATE, 13}, /* vr 13 */
+    {"F_act_3", KIND_STATE, 14}, /* vr 14 */
+    {"F_act_4", KIND_STATE, 15}, /* vr 15 */
+    {"p_d_x", KIND_INPUT, 0}, /* vr 16 */
+    {"p_d_y", KIND_INPUT, 1}, /* vr 17 */
+    {"p_d_z", KIND_INPUT, 2}, /* vr 18 */
+    {"v_d_x", KIND_INPUT, 3}, /* vr 19 */
+    {"v_d_y", KIND_INPUT, 4}, /* vr 20 */
+    {"v_d_z", KIND_INPUT, 5}, /* vr 21 */
+    {"a_d_x", KIND_INPUT, 6}, /* vr 22 */
+    {"a_d_y", KIND_INPUT, 7}, /* vr 23 */
+    {"a_d_z", KIND_INPUT, 8}, /* vr 24 */
+    {"sigma_hat_1", KIND_INPUT, 9}, /* vr 25 */
+    {"sigma_hat_2", KIND_INPUT, 10}, /* vr 26 */
+    {"sigma_hat_3", KIND_INPUT, 11}, /* vr 27 */
+    {"omega_hat_1", KIND_INPUT, 12}, /* vr 28 */
+    {"omega_hat_2", KIND_INPUT, 13}, /* vr 29 */
+    {"omega_hat_3", KIND_INPUT, 14}, /* vr 30 */
+    {"d_x", KIND_INPUT, 15}, /* vr 31 */
+    {"d_y", KIND_INPUT, 16}, /* vr 32 */
+    {"d_z", KIND_INPUT, 17}, /* vr 33 */
+    {"tau_d_1", KIND_INPUT, 18}, /* vr 34 */
+    {"tau_d_2", KIND_INPUT, 19}, /* vr 35 */
+    {"tau_d_3", KIND_INPUT, 20}, /* vr 36 */
+    {"F_1", KIND_OUTPUT, 0}, /* vr 37 */
+    {"F_2", KIND_OUTPUT, 1}, /* vr 38 */
+    {"F_3", KIND_OUTPUT, 2}, /* vr 39 */
+    {"F_4", KIND_OUTPUT, 3}, /* vr 40 */
+    {"f_B", KIND_OUTPUT, 4}, /* vr 41 */
+    {"tau_1", KIND_OUTPUT, 5}, /* vr 42 */
+    {"tau_2", KIND_OUTPUT, 6}, /* vr 43 */
+    {"tau_3", KIND_OUTPUT, 7}, /* vr 44 */
+    {"d_hat_x", KIND_OUTPUT, 8}, /* vr 45 */
+    {"d_hat_y", KIND_OUTPUT, 9}, /* vr 46 */
+    {"d_hat_z", KIND_OUTPUT, 10}, /* vr 47 */
+    {"tau_d_hat_1", KIND_OUTPUT, 11}, /* vr 48 */
+    {"tau_d_hat_2", KIND_OUTPUT, 12}, /* vr 49 */
+    {"tau_d_hat_3", KIND_OUTPUT, 13}, /* vr 50 */
+    {"sigma_c_1", KIND_OUTPUT, 14}, /* vr 51 */
+    {"sigma_c_2", KIND_OUTPUT, 15}, /* vr 52 */
+    {"sigma_c_3", KIND_OUTPUT, 16}, /* vr 53 */
+    {"phi", KIND_OUTPUT, 17}, /* vr 54 */
+    {"recovery", KIND_OUTPUT, 18}, /* vr 55 */
+    {"m", KIND_PARAM, 0}, /* vr 56 */
+    {"d", KIND_PARAM, 1}, /* vr 57 */
+    {"c", KIND_PARAM, 2}, /* vr 58 */
+    {"r", KIND_PARAM, 3}, /* vr 59 */
+    {"J_1", KIND_PARAM, 4}, /* vr 60 */
+    {"J_2", KIND_PARAM, 5}, /* vr 61 */
+    {"J_3", KIND_PARAM, 6}, /* vr 62 */
+    {"g", KIND_PARAM, 7}, /* vr 63 */
+    {"tau_motor", KIND_PARAM, 9}, /* vr 64 */
+    {"drag_xy", KIND_PARAM, 10}, /* vr 65 */
+    {"drag_z", KIND_PARAM, 11}, /* vr 66 */
+    {"mass_error", KIND_PARAM, 12}, /* vr 67 */
+    {"inertia_error", KIND_PARAM, 13}, /* vr 68 */
+    {"L", KIND_PARAM, 15}, /* vr 69 */
+    {"L_r", KIND_PARAM, 16}, /* vr 70 */
+    {"K_p", KIND_PARAM, 17}, /* vr 71 */
+    {"K_d", KIND_PARAM, 18}, /* vr 72 */
+    {"lambda_1", KIND_PARAM, 19}, /* vr 73 */
+    {"lambda_2", KIND_PARAM, 20}, /* vr 74 */
+    {"zeta", KIND_PARAM, 21}, /* vr 75 */
+    {"omega_n", KIND_PARAM, 22}, /* vr 76 */
+    {"K_r", KIND_PARAM, 23}, /* vr 77 */
+    {"Q_r", KIND_PARAM, 24}, /* vr 78 */
+    {"K_I", KIND_PARAM, 25}, /* vr 79 */
+    {"alpha", KIND_PARAM, 27}, /* vr 80 */
+    {"cone_angle", KIND_PARAM, 28}, /* vr 81 */
+    {"att_bandwidth", KIND_PARAM, 44}, /* vr 82 */
+    {"att_damping", KIND_PARAM, 45}, /* vr 83 */
+    {"flip_braking", KIND_PARAM, 46}, /* vr 84 */
+    {"flip_tilt_gain", KIND_PARAM, 47}, /* vr 85 */
+    {"flip_rate_gain", KIND_PARAM, 48}, /* vr 86 */
+    {"flip_lead_time", KIND_PARAM, 49}, /* vr 87 */
+    {"flip_thrust_gain", KIND_PARAM, 50}, /* vr 88 */
+    {"lag_response_time", KIND_PARAM, 51}, /* vr 89 */
+    {"flip_lag_lead", KIND_PARAM, 52}, /* vr 90 */
+    {"handover_tilt", KIND_PARAM, 53}, /* vr 91 */
+    {"handover_rate", KIND_PARAM, 54}, /* vr 92 */
+    {"handover_vz", KIND_PARAM, 55}, /* vr 93 */
 };
 /* Integer variables by value reference */
 static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
     {"use_motor_limits", KIND_PARAM, 8}, /* vr 0 */
-    {"n_substeps", KIND_PARAM, 9}, /* vr 1 */
-    {"use_exact_feedforward", KIND_PARAM, 21}, /* vr 2 */
-    {"use_recovery", KIND_PARAM, 24}, /* vr 3 */
-    {"attitude_source", KIND_PARAM, 25}, /* vr 4 */
-    {"controller_variant", KIND_PARAM, 34}, /* vr 5 */
+    {"n_substeps", KIND_PARAM, 14}, /* vr 1 */
+    {"use_exact_feedforward", KIND_PARAM, 26}, /* vr 2 */
+    {"use_recovery", KIND_PARAM, 29}, /* vr 3 */
+    {"attitude_source", KIND_PARAM, 30}, /* vr 4 */
+    {"controller_variant", KIND_PARAM, 43}, /* vr 5 */
 };
-static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "handover_tilt", "handover_rate", "handover_vz"};
-static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 5.0, 1.0, 0.2};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2};
 static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
@@ -110,6 +121,11 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_3 */
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= g */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_motor_limits <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= tau_motor <= 1 */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= drag_xy */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= drag_z */
+    {1, 1, 1, 0, -1.0, 1.0}, /* -1 < mass_error <= 1 */
+    {1, 1, 1, 0, -1.0, 1.0}, /* -1 < inertia_error <= 1 */
     {1, 0, 1, 0, 1.0, 10000.0}, /* 1 <= n_substeps <= 10000 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L_r */
@@ -135,6 +151,10 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_omega_dot_std */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_sigma_std */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_omega_std */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= gyro_bias */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= attitude_latency <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_gyro_bias <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_bias_std */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= controller_variant <= 1 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_bandwidth */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_damping */
@@ -143,21 +163,23 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < flip_rate_gain */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= flip_lead_time <= 1 */
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= flip_thrust_gain */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= lag_response_time <= 1 */
+    {1, 0, 1, 0, 0.0, 10.0}, /* 0 <= flip_lag_lead <= 10 */
     {1, 1, 1, 0, 0.0, 45.0}, /* 0 < handover_tilt <= 45 */
     {1, 1, 1, 0, 0.0, 10.0}, /* 0 < handover_rate <= 10 */
     {1, 0, 1, 0, 0.0, 5.0}, /* 0 <= handover_vz <= 5 */
 };
-static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
-static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3"};
-static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)"};
+static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3", "F_act_1", "F_act_2", "F_act_3", "F_act_4"};
+static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)", "der(F_act_1)", "der(F_act_2)", "der(F_act_3)", "der(F_act_4)"};
 static const char *const OUTPUT_NAMES[FMU_MAX1(MODEL_NY)] = {"F_1", "F_2", "F_3", "F_4", "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z", "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery"};
-static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "recovery_latch", "initialised"};
+static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "F_hat_1", "F_hat_2", "F_hat_3", "F_hat_4", "recovery_latch", "initialised"};
 static const char *const LOG_CATEGORY_NAMES[N_LOG_CATEGORIES] = {"logStatusError", "logStatusWarning", "logStatusDiscard"};
 /* the status a message of each category carries */
 static const FmuStatus LOG_CATEGORY_STATUS[N_LOG_CATEGORIES] = {FMU_ERROR, FMU_WARNING, FMU_DISCARD};
 /* 1: a continuous state the FMU reinitialises at events (reinit = true) */
-static const unsigned char X_REINIT[MODEL_NX] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+static const unsigned char X_REINIT[MODEL_NX] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 
 #endif

@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_GUID "{85a84ed5-8eb5-5be3-8e60-b7ed971c9f1c}"
+#define MODEL_GUID "{db66d37b-8f9c-51f8-8afd-84b25eeca652}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 1 /* Model Exchange: model_derivatives */
@@ -21,14 +21,14 @@
 #define HAS_INITIALIZE_HOOK 0 /* checks at the end of initialisation (fmi2/fmi3ExitInitializationMode): model_initialize */
 
 /* sizes of the instance's arrays */
-#define MODEL_NX 12
+#define MODEL_NX 16
 #define MODEL_NU 10
-#define MODEL_NP 45
+#define MODEL_NP 56
 #define MODEL_NY 0
 #define MODEL_NZ 0
 #define MODEL_NHOLD 0
 /* entries of the tables by value reference (tables.h) */
-#define N_REAL_VARS 42
+#define N_REAL_VARS 55
 #define N_INT_VARS 2
 /* communication step assumed for outputs read before the first fmi2DoStep */
 #define DEFAULT_STEP 0.001
@@ -52,42 +52,53 @@ typedef enum {
 #define P_J_3 6
 #define P_G 7
 #define P_USE_MOTOR_LIMITS 8
-#define P_N_SUBSTEPS 9
-#define P_L 10
-#define P_L_R 11
-#define P_K_P 12
-#define P_K_D 13
-#define P_LAMBDA_1 14
-#define P_LAMBDA_2 15
-#define P_ZETA 16
-#define P_OMEGA_N 17
-#define P_K_R 18
-#define P_Q_R 19
-#define P_K_I 20
-#define P_USE_EXACT_FEEDFORWARD 21
-#define P_ALPHA 22
-#define P_CONE_ANGLE 23
-#define P_USE_RECOVERY 24
-#define P_ATTITUDE_SOURCE 25
-#define P_SENSOR_ATTITUDE_STD 26
-#define P_SENSOR_ATTITUDE_RATE 27
-#define P_SENSOR_GYRO_STD 28
-#define P_SENSOR_SHADOW_THRESHOLD 29
-#define P_SENSOR_SHADOW_PROBABILITY 30
-#define P_EKF_OMEGA_DOT_STD 31
-#define P_EKF_P0_SIGMA_STD 32
-#define P_EKF_P0_OMEGA_STD 33
-#define P_CONTROLLER_VARIANT 34
-#define P_ATT_BANDWIDTH 35
-#define P_ATT_DAMPING 36
-#define P_FLIP_BRAKING 37
-#define P_FLIP_TILT_GAIN 38
-#define P_FLIP_RATE_GAIN 39
-#define P_FLIP_LEAD_TIME 40
-#define P_FLIP_THRUST_GAIN 41
-#define P_HANDOVER_TILT 42
-#define P_HANDOVER_RATE 43
-#define P_HANDOVER_VZ 44
+#define P_TAU_MOTOR 9
+#define P_DRAG_XY 10
+#define P_DRAG_Z 11
+#define P_MASS_ERROR 12
+#define P_INERTIA_ERROR 13
+#define P_N_SUBSTEPS 14
+#define P_L 15
+#define P_L_R 16
+#define P_K_P 17
+#define P_K_D 18
+#define P_LAMBDA_1 19
+#define P_LAMBDA_2 20
+#define P_ZETA 21
+#define P_OMEGA_N 22
+#define P_K_R 23
+#define P_Q_R 24
+#define P_K_I 25
+#define P_USE_EXACT_FEEDFORWARD 26
+#define P_ALPHA 27
+#define P_CONE_ANGLE 28
+#define P_USE_RECOVERY 29
+#define P_ATTITUDE_SOURCE 30
+#define P_SENSOR_ATTITUDE_STD 31
+#define P_SENSOR_ATTITUDE_RATE 32
+#define P_SENSOR_GYRO_STD 33
+#define P_SENSOR_SHADOW_THRESHOLD 34
+#define P_SENSOR_SHADOW_PROBABILITY 35
+#define P_EKF_OMEGA_DOT_STD 36
+#define P_EKF_P0_SIGMA_STD 37
+#define P_EKF_P0_OMEGA_STD 38
+#define P_GYRO_BIAS 39
+#define P_ATTITUDE_LATENCY 40
+#define P_EKF_GYRO_BIAS 41
+#define P_EKF_P0_BIAS_STD 42
+#define P_CONTROLLER_VARIANT 43
+#define P_ATT_BANDWIDTH 44
+#define P_ATT_DAMPING 45
+#define P_FLIP_BRAKING 46
+#define P_FLIP_TILT_GAIN 47
+#define P_FLIP_RATE_GAIN 48
+#define P_FLIP_LEAD_TIME 49
+#define P_FLIP_THRUST_GAIN 50
+#define P_LAG_RESPONSE_TIME 51
+#define P_FLIP_LAG_LEAD 52
+#define P_HANDOVER_TILT 53
+#define P_HANDOVER_RATE 54
+#define P_HANDOVER_VZ 55
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1
@@ -101,6 +112,10 @@ typedef enum {
 #define X_OMEGA_1 9
 #define X_OMEGA_2 10
 #define X_OMEGA_3 11
+#define X_F_ACT_1 12
+#define X_F_ACT_2 13
+#define X_F_ACT_3 14
+#define X_F_ACT_4 15
 /* index of each input in u[] */
 #define U_F_1 0
 #define U_F_2 1

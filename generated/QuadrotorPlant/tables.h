@@ -17,44 +17,57 @@ static const VarInfo REAL_VARS[FMU_MAX1(N_REAL_VARS)] = {
     {"omega_1", KIND_STATE, 9}, /* vr 9 */
     {"omega_2", KIND_STATE, 10}, /* vr 10 */
     {"omega_3", KIND_STATE, 11}, /* vr 11 */
-    {"der(p_x)", KIND_DERIV, 0}, /* vr 12 */
-    {"der(p_y)", KIND_DERIV, 1}, /* vr 13 */
-    {"der(p_z)", KIND_DERIV, 2}, /* vr 14 */
-    {"der(v_x)", KIND_DERIV, 3}, /* vr 15 */
-    {"der(v_y)", KIND_DERIV, 4}, /* vr 16 */
-    {"der(v_z)", KIND_DERIV, 5}, /* vr 17 */
-    {"der(sigma_1)", KIND_DERIV, 6}, /* vr 18 */
-    {"der(sigma_2)", KIND_DERIV, 7}, /* vr 19 */
-    {"der(sigma_3)", KIND_DERIV, 8}, /* vr 20 */
-    {"der(omega_1)", KIND_DERIV, 9}, /* vr 21 */
-    {"der(omega_2)", KIND_DERIV, 10}, /* vr 22 */
-    {"der(omega_3)", KIND_DERIV, 11}, /* vr 23 */
-    {"F_1", KIND_INPUT, 0}, /* vr 24 */
-    {"F_2", KIND_INPUT, 1}, /* vr 25 */
-    {"F_3", KIND_INPUT, 2}, /* vr 26 */
-    {"F_4", KIND_INPUT, 3}, /* vr 27 */
-    {"d_x", KIND_INPUT, 4}, /* vr 28 */
-    {"d_y", KIND_INPUT, 5}, /* vr 29 */
-    {"d_z", KIND_INPUT, 6}, /* vr 30 */
-    {"tau_d_1", KIND_INPUT, 7}, /* vr 31 */
-    {"tau_d_2", KIND_INPUT, 8}, /* vr 32 */
-    {"tau_d_3", KIND_INPUT, 9}, /* vr 33 */
-    {"m", KIND_PARAM, 0}, /* vr 34 */
-    {"d", KIND_PARAM, 1}, /* vr 35 */
-    {"c", KIND_PARAM, 2}, /* vr 36 */
-    {"r", KIND_PARAM, 3}, /* vr 37 */
-    {"J_1", KIND_PARAM, 4}, /* vr 38 */
-    {"J_2", KIND_PARAM, 5}, /* vr 39 */
-    {"J_3", KIND_PARAM, 6}, /* vr 40 */
-    {"g", KIND_PARAM, 7}, /* vr 41 */
+    {"F_act_1", KIND_STATE, 12}, /* vr 12 */
+    {"F_act_2", KIND_STATE, 13}, /* vr 13 */
+    {"F_act_3", KIND_STATE, 14}, /* vr 14 */
+    {"F_act_4", KIND_STATE, 15}, /* vr 15 */
+    {"der(p_x)", KIND_DERIV, 0}, /* vr 16 */
+    {"der(p_y)", KIND_DERIV, 1}, /* vr 17 */
+    {"der(p_z)", KIND_DERIV, 2}, /* vr 18 */
+    {"der(v_x)", KIND_DERIV, 3}, /* vr 19 */
+    {"der(v_y)", KIND_DERIV, 4}, /* vr 20 */
+    {"der(v_z)", KIND_DERIV, 5}, /* vr 21 */
+    {"der(sigma_1)", KIND_DERIV, 6}, /* vr 22 */
+    {"der(sigma_2)", KIND_DERIV, 7}, /* vr 23 */
+    {"der(sigma_3)", KIND_DERIV, 8}, /* vr 24 */
+    {"der(omega_1)", KIND_DERIV, 9}, /* vr 25 */
+    {"der(omega_2)", KIND_DERIV, 10}, /* vr 26 */
+    {"der(omega_3)", KIND_DERIV, 11}, /* vr 27 */
+    {"der(F_act_1)", KIND_DERIV, 12}, /* vr 28 */
+    {"der(F_act_2)", KIND_DERIV, 13}, /* vr 29 */
+    {"der(F_act_3)", KIND_DERIV, 14}, /* vr 30 */
+    {"der(F_act_4)", KIND_DERIV, 15}, /* vr 31 */
+    {"F_1", KIND_INPUT, 0}, /* vr 32 */
+    {"F_2", KIND_INPUT, 1}, /* vr 33 */
+    {"F_3", KIND_INPUT, 2}, /* vr 34 */
+    {"F_4", KIND_INPUT, 3}, /* vr 35 */
+    {"d_x", KIND_INPUT, 4}, /* vr 36 */
+    {"d_y", KIND_INPUT, 5}, /* vr 37 */
+    {"d_z", KIND_INPUT, 6}, /* vr 38 */
+    {"tau_d_1", KIND_INPUT, 7}, /* vr 39 */
+    {"tau_d_2", KIND_INPUT, 8}, /* vr 40 */
+    {"tau_d_3", KIND_INPUT, 9}, /* vr 41 */
+    {"m", KIND_PARAM, 0}, /* vr 42 */
+    {"d", KIND_PARAM, 1}, /* vr 43 */
+    {"c", KIND_PARAM, 2}, /* vr 44 */
+    {"r", KIND_PARAM, 3}, /* vr 45 */
+    {"J_1", KIND_PARAM, 4}, /* vr 46 */
+    {"J_2", KIND_PARAM, 5}, /* vr 47 */
+    {"J_3", KIND_PARAM, 6}, /* vr 48 */
+    {"g", KIND_PARAM, 7}, /* vr 49 */
+    {"tau_motor", KIND_PARAM, 9}, /* vr 50 */
+    {"drag_xy", KIND_PARAM, 10}, /* vr 51 */
+    {"drag_z", KIND_PARAM, 11}, /* vr 52 */
+    {"mass_error", KIND_PARAM, 12}, /* vr 53 */
+    {"inertia_error", KIND_PARAM, 13}, /* vr 54 */
 };
 /* Integer variables by value reference */
 static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
     {"use_motor_limits", KIND_PARAM, 8}, /* vr 0 */
-    {"n_substeps", KIND_PARAM, 9}, /* vr 1 */
+    {"n_substeps", KIND_PARAM, 14}, /* vr 1 */
 };
-static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "handover_tilt", "handover_rate", "handover_vz"};
-static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 5.0, 1.0, 0.2};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2};
 static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
@@ -65,6 +78,11 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_3 */
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= g */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_motor_limits <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= tau_motor <= 1 */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= drag_xy */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= drag_z */
+    {1, 1, 1, 0, -1.0, 1.0}, /* -1 < mass_error <= 1 */
+    {1, 1, 1, 0, -1.0, 1.0}, /* -1 < inertia_error <= 1 */
     {1, 0, 1, 0, 1.0, 10000.0}, /* 1 <= n_substeps <= 10000 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L_r */
@@ -90,6 +108,10 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_omega_dot_std */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_sigma_std */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_omega_std */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= gyro_bias */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= attitude_latency <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_gyro_bias <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_bias_std */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= controller_variant <= 1 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_bandwidth */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_damping */
@@ -98,21 +120,23 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < flip_rate_gain */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= flip_lead_time <= 1 */
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= flip_thrust_gain */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= lag_response_time <= 1 */
+    {1, 0, 1, 0, 0.0, 10.0}, /* 0 <= flip_lag_lead <= 10 */
     {1, 1, 1, 0, 0.0, 45.0}, /* 0 < handover_tilt <= 45 */
     {1, 1, 1, 0, 0.0, 10.0}, /* 0 < handover_rate <= 10 */
     {1, 0, 1, 0, 0.0, 5.0}, /* 0 <= handover_vz <= 5 */
 };
-static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0};
-static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3"};
-static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)"};
+static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3", "F_act_1", "F_act_2", "F_act_3", "F_act_4"};
+static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)", "der(F_act_1)", "der(F_act_2)", "der(F_act_3)", "der(F_act_4)"};
 static const char *const OUTPUT_NAMES[FMU_MAX1(MODEL_NY)] = {""};
 static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {""};
 static const char *const LOG_CATEGORY_NAMES[N_LOG_CATEGORIES] = {"logStatusError", "logStatusWarning", "logStatusDiscard", "logEvents"};
 /* the status a message of each category carries */
 static const FmuStatus LOG_CATEGORY_STATUS[N_LOG_CATEGORIES] = {FMU_ERROR, FMU_WARNING, FMU_DISCARD, FMU_OK};
 /* 1: a continuous state the FMU reinitialises at events (reinit = true) */
-static const unsigned char X_REINIT[MODEL_NX] = {0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0};
+static const unsigned char X_REINIT[MODEL_NX] = {0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0};
 
 #endif

@@ -101,22 +101,22 @@ CASADI_SYMBOL_EXPORT int mrpquad_estimator_casadi_real_size(void) { return (int)
 
 static const casadi_int casadi_s0[3] = {3, 1, 1};
 static const casadi_int casadi_s1[3] = {1, 1, 1};
-static const casadi_int casadi_s2[3] = {45, 1, 1};
+static const casadi_int casadi_s2[3] = {56, 1, 1};
 static const casadi_int casadi_s3[3] = {6, 1, 1};
 static const casadi_int casadi_s4[3] = {6, 6, 1};
 static const casadi_int casadi_s5[3] = {7, 1, 1};
 
-static const casadi_real casadi_zeros[45] = 
+static const casadi_real casadi_zeros[56] = 
   {0.};
 
-/* mrpquad_sensor_attitude:(sigma_true[3],noise_rotvec[3],use_shadow,p[45])->(sigma_meas[3]) */
+/* mrpquad_sensor_attitude:(sigma_true[3],noise_rotvec[3],use_shadow,p[56])->(sigma_meas[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
   a00=5.0000000000000000e-01;
   a01=arg[2]? arg[2][0] : 0;
   a00=(a00<a01);
-  a01=arg[3]? arg[3][29] : 0;
+  a01=arg[3]? arg[3][34] : 0;
   a01=casadi_sq(a01);
   a02=1.;
   a03=arg[0]? arg[0][0] : 0;
@@ -386,7 +386,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_sensor_attitude_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* mrpquad_ekf_step:(x[6],P[6x6],tau[3],tau_d[3],z[6],have_attitude,p[45],Ts)->(x_next[6],P_next[6x6],x_prior[6],P_prior[6x6],residual[6],nis,meas_shadow) */
+/* mrpquad_ekf_step:(x[6],P[6x6],tau[3],tau_d[3],z[6],have_attitude,p[56],Ts)->(x_next[6],P_next[6x6],x_prior[6],P_prior[6x6],residual[6],nis,meas_shadow) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -1549,7 +1549,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a227=(a169*a163);
   a226=(a226+a227);
   a225=(a225+a226);
-  a226=arg[6]? arg[6][31] : 0;
+  a226=arg[6]? arg[6][36] : 0;
   a226=casadi_sq(a226);
   a226=(a226*a002);
   a225=(a225+a226);
@@ -3185,7 +3185,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a030=(a000+a030);
   a030=(a030/a119);
   a030=casadi_sq(a030);
-  a119=arg[6]? arg[6][26] : 0;
+  a119=arg[6]? arg[6][31] : 0;
   a119=casadi_sq(a119);
   a030=(a030*a119);
   a119=(a047+a030);
@@ -4064,7 +4064,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a171=(a062?a184:0);
   a184=(a112?a184:0);
   a171=(a171+a184);
-  a184=arg[6]? arg[6][28] : 0;
+  a184=arg[6]? arg[6][33] : 0;
   a184=casadi_sq(a184);
   a262=(a171+a184);
   a093=(a262*a044);
@@ -8545,7 +8545,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_step_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* mrpquad_estimator_sample:(x[6],P[6x6],tau[3],tau_d[3],sigma_true[3],omega_true[3],noise[7],have_attitude,p[45],Ts)->(x_next[6],P_next[6x6],z[6]) */
+/* mrpquad_estimator_sample:(x[6],P[6x6],tau[3],tau_d[3],sigma_true[3],omega_true[3],noise[7],have_attitude,p[56],Ts)->(x_next[6],P_next[6x6],z[6]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+3, *rr, *w00=w+325, *w02=w+331, *w03=w+334, *w04=w+337, *w05=w+340, *w06=w+347, w07, *w09=w+350, *w10=w+353, w11;

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Quadrotor"
-  instantiationToken="{baa8a437-25f8-5f50-8087-472052e5a1ce}"
+  instantiationToken="{a520c690-0e1e-58dc-92ef-bdff04be70ea}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat">
@@ -15,6 +15,7 @@
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="N.m.s"><BaseUnit kg="1" m="2" s="-1"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="deg"><BaseUnit rad="1" factor="0.017453292519943295"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
@@ -44,83 +45,94 @@
     <Float64 name="omega_1" valueReference="10" description="body angular velocity in the body frame, 1 component" causality="output" variability="continuous" unit="rad/s" start="0.0" initial="exact"/>
     <Float64 name="omega_2" valueReference="11" description="body angular velocity in the body frame, 2 component" causality="output" variability="continuous" unit="rad/s" start="0.0" initial="exact"/>
     <Float64 name="omega_3" valueReference="12" description="body angular velocity in the body frame, 3 component" causality="output" variability="continuous" unit="rad/s" start="0.0" initial="exact"/>
-    <Float64 name="p_d_x" valueReference="13" description="desired position, inertial frame, x component" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="p_d_y" valueReference="14" description="desired position, inertial frame, y component" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="p_d_z" valueReference="15" description="desired position, inertial frame, z component" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="v_d_x" valueReference="16" description="desired velocity, inertial frame, x component" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="v_d_y" valueReference="17" description="desired velocity, inertial frame, y component" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="v_d_z" valueReference="18" description="desired velocity, inertial frame, z component" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="a_d_x" valueReference="19" description="desired acceleration (feed-forward of Eq 38), inertial frame, x component" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
-    <Float64 name="a_d_y" valueReference="20" description="desired acceleration (feed-forward of Eq 38), inertial frame, y component" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
-    <Float64 name="a_d_z" valueReference="21" description="desired acceleration (feed-forward of Eq 38), inertial frame, z component" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
-    <Float64 name="sigma_hat_1" valueReference="22" description="estimated MRP (used when attitude_source = 1), 1 component" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="sigma_hat_2" valueReference="23" description="estimated MRP (used when attitude_source = 1), 2 component" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="sigma_hat_3" valueReference="24" description="estimated MRP (used when attitude_source = 1), 3 component" causality="input" variability="continuous" unit="1" start="0.0"/>
-    <Float64 name="omega_hat_1" valueReference="25" description="estimated body rate (used when attitude_source = 1), 1 component" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="omega_hat_2" valueReference="26" description="estimated body rate (used when attitude_source = 1), 2 component" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="omega_hat_3" valueReference="27" description="estimated body rate (used when attitude_source = 1), 3 component" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
-    <Float64 name="d_x" valueReference="28" description="force disturbance in the inertial frame, x component" causality="input" variability="continuous" unit="N" start="0.0"/>
-    <Float64 name="d_y" valueReference="29" description="force disturbance in the inertial frame, y component" causality="input" variability="continuous" unit="N" start="0.0"/>
-    <Float64 name="d_z" valueReference="30" description="force disturbance in the inertial frame, z component" causality="input" variability="continuous" unit="N" start="0.0"/>
-    <Float64 name="tau_d_1" valueReference="31" description="torque disturbance in the body frame, 1 component" causality="input" variability="continuous" unit="N.m" start="0.0"/>
-    <Float64 name="tau_d_2" valueReference="32" description="torque disturbance in the body frame, 2 component" causality="input" variability="continuous" unit="N.m" start="0.0"/>
-    <Float64 name="tau_d_3" valueReference="33" description="torque disturbance in the body frame, 3 component" causality="input" variability="continuous" unit="N.m" start="0.0"/>
-    <Float64 name="F_1" valueReference="34" description="motor thrust along body z, 1 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="F_2" valueReference="35" description="motor thrust along body z, 2 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="F_3" valueReference="36" description="motor thrust along body z, 3 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="F_4" valueReference="37" description="motor thrust along body z, 4 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="f_B" valueReference="38" description="applied total thrust along body z (Eq 10, after limits)" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tau_1" valueReference="39" description="applied control torque in the body frame (after limits), 1 component" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="tau_2" valueReference="40" description="applied control torque in the body frame (after limits), 2 component" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="tau_3" valueReference="41" description="applied control torque in the body frame (after limits), 3 component" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="d_hat_x" valueReference="42" description="estimated force disturbance in the inertial frame (Eq 28), x component" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="d_hat_y" valueReference="43" description="estimated force disturbance in the inertial frame (Eq 28), y component" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="d_hat_z" valueReference="44" description="estimated force disturbance in the inertial frame (Eq 28), z component" causality="output" variability="continuous" unit="N"/>
-    <Float64 name="tau_d_hat_1" valueReference="45" description="estimated torque disturbance in the body frame (Eq 32), 1 component" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="tau_d_hat_2" valueReference="46" description="estimated torque disturbance in the body frame (Eq 32), 2 component" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="tau_d_hat_3" valueReference="47" description="estimated torque disturbance in the body frame (Eq 32), 3 component" causality="output" variability="continuous" unit="N.m"/>
-    <Float64 name="sigma_c_1" valueReference="48" description="commanded attitude used in this step (Eq 51), 1 component" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="sigma_c_2" valueReference="49" description="commanded attitude used in this step (Eq 51), 2 component" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="sigma_c_3" valueReference="50" description="commanded attitude used in this step (Eq 51), 3 component" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="phi" valueReference="51" description="tilt of the body z axis from the inertial z axis (Eq 65)" causality="output" variability="continuous" unit="deg"/>
-    <Float64 name="recovery" valueReference="52" description="1 while the up-down recovery of Section VI is active" causality="output" variability="continuous" unit="1"/>
-    <Float64 name="m" valueReference="53" description="vehicle mass (0 &lt; m; Fig 4)" causality="parameter" variability="fixed" unit="kg" start="0.429" initial="exact"/>
-    <Float64 name="d" valueReference="54" description="arm offset: motor i sits at (+-d, +-d, 0) in the body frame (Eq 10, Eq 66) (0 &lt; d; Fig 4)" causality="parameter" variability="fixed" unit="m" start="0.1785" initial="exact"/>
-    <Float64 name="c" valueReference="55" description="yaw moment per unit thrust (moment-force coefficient, Eq 10) (0 &lt;= c; Fig 4)" causality="parameter" variability="fixed" unit="m" min="0.0" start="0.03" initial="exact"/>
-    <Float64 name="r" valueReference="56" description="thrust-to-weight ratio; each motor gives at most r m g / 4 (0 &lt; r; Fig 4)" causality="parameter" variability="fixed" unit="1" start="3.82" initial="exact"/>
-    <Float64 name="J_1" valueReference="57" description="principal moment of inertia about body x (0 &lt; J_1; Fig 4)" causality="parameter" variability="fixed" unit="kg.m2" start="0.004238" initial="exact"/>
-    <Float64 name="J_2" valueReference="58" description="principal moment of inertia about body y (0 &lt; J_2; Fig 4)" causality="parameter" variability="fixed" unit="kg.m2" start="0.004986" initial="exact"/>
-    <Float64 name="J_3" valueReference="59" description="principal moment of inertia about body z (0 &lt; J_3; Fig 4)" causality="parameter" variability="fixed" unit="kg.m2" start="0.008804" initial="exact"/>
-    <Float64 name="g" valueReference="60" description="gravitational acceleration along -z of the inertial frame (0 &lt;= g; not given in the paper; standard value)" causality="parameter" variability="fixed" unit="m/s2" min="0.0" start="9.81" initial="exact"/>
-    <Int32 name="use_motor_limits" valueReference="61" description="1: each motor thrust F_i is held in [0, r m g / 4]; 0: thrusts are unlimited (0 &lt;= use_motor_limits &lt;= 1; motor bound from r of Fig 4)" causality="parameter" variability="fixed" min="0" max="1" start="1" initial="exact"/>
-    <Int32 name="n_substeps" valueReference="62" description="RK4 substeps per communication step of the co-simulation solver (1 &lt;= n_substeps &lt;= 10000; project choice)" causality="parameter" variability="fixed" min="1" max="10000" start="1" initial="exact"/>
-    <Float64 name="L" valueReference="63" description="force disturbance observer gain; the estimate d_hat converges as exp(-L t) (Eq 24-28) (0 &lt; L; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1/s" start="10.0" initial="exact"/>
-    <Float64 name="L_r" valueReference="64" description="torque disturbance observer gain; tau_d_hat converges as exp(-L_r t) (Eq 32) (0 &lt; L_r; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1/s" start="10.0" initial="exact"/>
-    <Float64 name="K_p" valueReference="65" description="outer-loop position gain inside tanh (Eq 38) (0 &lt; K_p; Section VII)" causality="parameter" variability="fixed" unit="1/m" start="4.0" initial="exact"/>
-    <Float64 name="K_d" valueReference="66" description="outer-loop velocity gain inside tanh (Eq 38) (0 &lt; K_d; Section VII)" causality="parameter" variability="fixed" unit="s/m" start="3.0" initial="exact"/>
-    <Float64 name="lambda_1" valueReference="67" description="bound of the position term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_1; Section VII)" causality="parameter" variability="fixed" unit="m/s2" start="2.5" initial="exact"/>
-    <Float64 name="lambda_2" valueReference="68" description="bound of the velocity term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_2; Section VII)" causality="parameter" variability="fixed" unit="m/s2" start="2.5" initial="exact"/>
-    <Float64 name="zeta" valueReference="69" description="damping ratio of the command filter (Eq 51) (0 &lt; zeta; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1" start="1.0" initial="exact"/>
-    <Float64 name="omega_n" valueReference="70" description="natural frequency of the command filter (Eq 51) (0 &lt; omega_n; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="rad/s" start="10.0" initial="exact"/>
-    <Float64 name="K_r" valueReference="71" description="attitude gain K_r (times identity) of the inner loop (Eq 56, 63) (0 &lt; K_r; Section VII)" causality="parameter" variability="fixed" unit="N.m" start="5.0" initial="exact"/>
-    <Float64 name="Q_r" valueReference="72" description="rate gain, the paper's Q-acute (times identity) of the inner loop (Eq 61, 63) (0 &lt; Q_r; Section VII)" causality="parameter" variability="fixed" unit="N.m.s" start="2.0" initial="exact"/>
-    <Float64 name="K_I" valueReference="73" description="integral gain K_I (times identity) of the inner loop (Eq 56-63) (0 &lt; K_I; Section VII)" causality="parameter" variability="fixed" unit="1/(kg.m2)" start="0.003" initial="exact"/>
-    <Int32 name="use_exact_feedforward" valueReference="74" description="1: feed-forward J (R_e omega_c_dot - S(omega) R_e omega_c) (exact, docs/errata.md); 0: the paper's printed J (omega_c_dot - S(omega) omega_c) (Eq 63) (0 &lt;= use_exact_feedforward &lt;= 1; docs/errata.md erratum of Eq 62/63)" causality="parameter" variability="fixed" min="0" max="1" start="1" initial="exact"/>
-    <Float64 name="alpha" valueReference="75" description="recovery thrust fraction: F_i = alpha T_m/4 + (1 - alpha) T_m/4 phi/180 (Eq 67) (0 &lt; alpha &lt; 1; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1" start="0.1" initial="exact"/>
-    <Float64 name="cone_angle" valueReference="76" description="tilt below which the recovery of Section VI ends for good (Eq 65-67) (0 &lt; cone_angle &lt; 180; Section VI)" causality="parameter" variability="fixed" unit="deg" start="30.0" initial="exact"/>
-    <Int32 name="use_recovery" valueReference="77" description="1: Section VI's up-down recovery from the start of the flight until the tilt first drops to cone_angle; 0: off (0 &lt;= use_recovery &lt;= 1; Section VI)" causality="parameter" variability="fixed" min="0" max="1" start="1" initial="exact"/>
-    <Int32 name="attitude_source" valueReference="78" description="0: the controller uses the true attitude and rate; 1: the estimate inputs sigma_hat, omega_hat (position and velocity are always the true ones) (0 &lt;= attitude_source &lt;= 1; project choice)" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
-    <Int32 name="controller_variant" valueReference="79" description="0: the paper's laws as printed; 1: the limits-aware variant (priority allocation, flip-and-brake recovery, retuned attitude gains; model/variant.py) (0 &lt;= controller_variant &lt;= 1; project choice (issue 5))" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
-    <Float64 name="att_bandwidth" valueReference="80" description="variant: natural frequency of the linearised attitude loop on the slower tilt axis; K_r = 4 att_bandwidth^2 max(J_1, J_2) (0 &lt; att_bandwidth; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="rad/s" start="20.0" initial="exact"/>
-    <Float64 name="att_damping" valueReference="81" description="variant: damping ratio of the linearised attitude loop on every axis; Q_i = att_damping sqrt(K_r J_i) (0 &lt; att_damping; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1" start="0.9" initial="exact"/>
-    <Float64 name="flip_braking" valueReference="82" description="variant: share of the largest angular acceleration used by the square-root braking curve of the flip (0 &lt; flip_braking &lt;= 1; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1" max="1.0" start="0.7" initial="exact"/>
-    <Float64 name="flip_tilt_gain" valueReference="83" description="variant: slope of the flip's desired tilt rate near upright (linear part of the braking curve) (0 &lt; flip_tilt_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" start="40.0" initial="exact"/>
-    <Float64 name="flip_rate_gain" valueReference="84" description="variant: gain of the flip's rate loop, angular acceleration per rate error (0 &lt; flip_rate_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" start="160.0" initial="exact"/>
-    <Float64 name="flip_lead_time" valueReference="85" description="variant: look-ahead of the up direction (body frame) for the choice of the flip's tilt axis while inverted (0 &lt;= flip_lead_time &lt;= 1; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.1" initial="exact"/>
-    <Float64 name="flip_thrust_gain" valueReference="86" description="variant: vertical-speed gain of the flip's thrust request (0 &lt;= flip_thrust_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" min="0.0" start="50.0" initial="exact"/>
-    <Float64 name="handover_tilt" valueReference="87" description="variant: the flip hands over to the nominal law only when the tilt is below this (and the rate and fall are small) (0 &lt; handover_tilt &lt;= 45; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="deg" max="45.0" start="5.0" initial="exact"/>
-    <Float64 name="handover_rate" valueReference="88" description="variant: the flip hands over to the nominal law only when the roll/pitch rate |(omega_1, omega_2)| is below this (and the tilt and fall are small) (0 &lt; handover_rate &lt;= 10; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="rad/s" max="10.0" start="1.0" initial="exact"/>
-    <Float64 name="handover_vz" valueReference="89" description="variant: the flip hands over to the nominal law only when the vertical speed v_z is above minus this, i.e. the fall is arrested (and tilt and rate are small) (0 &lt;= handover_vz &lt;= 5; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="m/s" min="0.0" max="5.0" start="0.2" initial="exact"/>
+    <Float64 name="F_act_1" valueReference="13" description="actual motor thrust along body z (first-order lag of the limited command with tau_motor; with tau_motor = 0 the thrust is the command), 1 component" causality="output" variability="continuous" unit="N" start="0.0" initial="exact"/>
+    <Float64 name="F_act_2" valueReference="14" description="actual motor thrust along body z (first-order lag of the limited command with tau_motor; with tau_motor = 0 the thrust is the command), 2 component" causality="output" variability="continuous" unit="N" start="0.0" initial="exact"/>
+    <Float64 name="F_act_3" valueReference="15" description="actual motor thrust along body z (first-order lag of the limited command with tau_motor; with tau_motor = 0 the thrust is the command), 3 component" causality="output" variability="continuous" unit="N" start="0.0" initial="exact"/>
+    <Float64 name="F_act_4" valueReference="16" description="actual motor thrust along body z (first-order lag of the limited command with tau_motor; with tau_motor = 0 the thrust is the command), 4 component" causality="output" variability="continuous" unit="N" start="0.0" initial="exact"/>
+    <Float64 name="p_d_x" valueReference="17" description="desired position, inertial frame, x component" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="p_d_y" valueReference="18" description="desired position, inertial frame, y component" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="p_d_z" valueReference="19" description="desired position, inertial frame, z component" causality="input" variability="continuous" unit="m" start="0.0"/>
+    <Float64 name="v_d_x" valueReference="20" description="desired velocity, inertial frame, x component" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="v_d_y" valueReference="21" description="desired velocity, inertial frame, y component" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="v_d_z" valueReference="22" description="desired velocity, inertial frame, z component" causality="input" variability="continuous" unit="m/s" start="0.0"/>
+    <Float64 name="a_d_x" valueReference="23" description="desired acceleration (feed-forward of Eq 38), inertial frame, x component" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="a_d_y" valueReference="24" description="desired acceleration (feed-forward of Eq 38), inertial frame, y component" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="a_d_z" valueReference="25" description="desired acceleration (feed-forward of Eq 38), inertial frame, z component" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
+    <Float64 name="sigma_hat_1" valueReference="26" description="estimated MRP (used when attitude_source = 1), 1 component" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="sigma_hat_2" valueReference="27" description="estimated MRP (used when attitude_source = 1), 2 component" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="sigma_hat_3" valueReference="28" description="estimated MRP (used when attitude_source = 1), 3 component" causality="input" variability="continuous" unit="1" start="0.0"/>
+    <Float64 name="omega_hat_1" valueReference="29" description="estimated body rate (used when attitude_source = 1), 1 component" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="omega_hat_2" valueReference="30" description="estimated body rate (used when attitude_source = 1), 2 component" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="omega_hat_3" valueReference="31" description="estimated body rate (used when attitude_source = 1), 3 component" causality="input" variability="continuous" unit="rad/s" start="0.0"/>
+    <Float64 name="d_x" valueReference="32" description="force disturbance in the inertial frame, x component" causality="input" variability="continuous" unit="N" start="0.0"/>
+    <Float64 name="d_y" valueReference="33" description="force disturbance in the inertial frame, y component" causality="input" variability="continuous" unit="N" start="0.0"/>
+    <Float64 name="d_z" valueReference="34" description="force disturbance in the inertial frame, z component" causality="input" variability="continuous" unit="N" start="0.0"/>
+    <Float64 name="tau_d_1" valueReference="35" description="torque disturbance in the body frame, 1 component" causality="input" variability="continuous" unit="N.m" start="0.0"/>
+    <Float64 name="tau_d_2" valueReference="36" description="torque disturbance in the body frame, 2 component" causality="input" variability="continuous" unit="N.m" start="0.0"/>
+    <Float64 name="tau_d_3" valueReference="37" description="torque disturbance in the body frame, 3 component" causality="input" variability="continuous" unit="N.m" start="0.0"/>
+    <Float64 name="F_1" valueReference="38" description="motor thrust along body z, 1 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="F_2" valueReference="39" description="motor thrust along body z, 2 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="F_3" valueReference="40" description="motor thrust along body z, 3 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="F_4" valueReference="41" description="motor thrust along body z, 4 component, applied (after limits) from this communication point on, held over the next step" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="f_B" valueReference="42" description="applied total thrust along body z (Eq 10, after limits)" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="tau_1" valueReference="43" description="applied control torque in the body frame (after limits), 1 component" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="tau_2" valueReference="44" description="applied control torque in the body frame (after limits), 2 component" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="tau_3" valueReference="45" description="applied control torque in the body frame (after limits), 3 component" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="d_hat_x" valueReference="46" description="estimated force disturbance in the inertial frame (Eq 28), x component" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="d_hat_y" valueReference="47" description="estimated force disturbance in the inertial frame (Eq 28), y component" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="d_hat_z" valueReference="48" description="estimated force disturbance in the inertial frame (Eq 28), z component" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="tau_d_hat_1" valueReference="49" description="estimated torque disturbance in the body frame (Eq 32), 1 component" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="tau_d_hat_2" valueReference="50" description="estimated torque disturbance in the body frame (Eq 32), 2 component" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="tau_d_hat_3" valueReference="51" description="estimated torque disturbance in the body frame (Eq 32), 3 component" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="sigma_c_1" valueReference="52" description="commanded attitude used in this step (Eq 51), 1 component" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="sigma_c_2" valueReference="53" description="commanded attitude used in this step (Eq 51), 2 component" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="sigma_c_3" valueReference="54" description="commanded attitude used in this step (Eq 51), 3 component" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="phi" valueReference="55" description="tilt of the body z axis from the inertial z axis (Eq 65)" causality="output" variability="continuous" unit="deg"/>
+    <Float64 name="recovery" valueReference="56" description="1 while the up-down recovery of Section VI is active" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="m" valueReference="57" description="vehicle mass (0 &lt; m; Fig 4)" causality="parameter" variability="fixed" unit="kg" start="0.429" initial="exact"/>
+    <Float64 name="d" valueReference="58" description="arm offset: motor i sits at (+-d, +-d, 0) in the body frame (Eq 10, Eq 66) (0 &lt; d; Fig 4)" causality="parameter" variability="fixed" unit="m" start="0.1785" initial="exact"/>
+    <Float64 name="c" valueReference="59" description="yaw moment per unit thrust (moment-force coefficient, Eq 10) (0 &lt;= c; Fig 4)" causality="parameter" variability="fixed" unit="m" min="0.0" start="0.03" initial="exact"/>
+    <Float64 name="r" valueReference="60" description="thrust-to-weight ratio; each motor gives at most r m g / 4 (0 &lt; r; Fig 4)" causality="parameter" variability="fixed" unit="1" start="3.82" initial="exact"/>
+    <Float64 name="J_1" valueReference="61" description="principal moment of inertia about body x (0 &lt; J_1; Fig 4)" causality="parameter" variability="fixed" unit="kg.m2" start="0.004238" initial="exact"/>
+    <Float64 name="J_2" valueReference="62" description="principal moment of inertia about body y (0 &lt; J_2; Fig 4)" causality="parameter" variability="fixed" unit="kg.m2" start="0.004986" initial="exact"/>
+    <Float64 name="J_3" valueReference="63" description="principal moment of inertia about body z (0 &lt; J_3; Fig 4)" causality="parameter" variability="fixed" unit="kg.m2" start="0.008804" initial="exact"/>
+    <Float64 name="g" valueReference="64" description="gravitational acceleration along -z of the inertial frame (0 &lt;= g; not given in the paper; standard value)" causality="parameter" variability="fixed" unit="m/s2" min="0.0" start="9.81" initial="exact"/>
+    <Int32 name="use_motor_limits" valueReference="65" description="1: each motor thrust F_i is held in [0, r m g / 4]; 0: thrusts are unlimited (0 &lt;= use_motor_limits &lt;= 1; motor bound from r of Fig 4)" causality="parameter" variability="fixed" min="0" max="1" start="1" initial="exact"/>
+    <Float64 name="tau_motor" valueReference="66" description="time constant of the first-order motor lag dF_act/dt = (F_i - F_act_i)/tau_motor (F_i after the limits); 0: no lag, the thrust is the command (0 &lt;= tau_motor &lt;= 1; project choice (issue 11): 0 = the paper's ideal motors)" causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.0" initial="exact"/>
+    <Float64 name="drag_xy" valueReference="67" description="linear drag coefficient in the body x-y plane (the rotor plane) (0 &lt;= drag_xy; project choice (issue 11): 0 = the paper's drag-free vehicle)" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" start="0.0" initial="exact"/>
+    <Float64 name="drag_z" valueReference="68" description="linear drag coefficient along the body z axis (the thrust axis) (0 &lt;= drag_z; project choice (issue 11): 0 = the paper's drag-free vehicle)" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" start="0.0" initial="exact"/>
+    <Float64 name="mass_error" valueReference="69" description="relative error of the believed mass: the true mass is m (1 + mass_error) (-1 &lt; mass_error &lt;= 1; project choice (issue 11): 0 = the model is exact)" causality="parameter" variability="fixed" unit="1" max="1.0" start="0.0" initial="exact"/>
+    <Float64 name="inertia_error" valueReference="70" description="relative error of the believed inertia: the true inertia is J_i (1 + inertia_error), i = 1, 2, 3 (-1 &lt; inertia_error &lt;= 1; project choice (issue 11): 0 = the model is exact)" causality="parameter" variability="fixed" unit="1" max="1.0" start="0.0" initial="exact"/>
+    <Int32 name="n_substeps" valueReference="71" description="RK4 substeps per communication step of the co-simulation solver (1 &lt;= n_substeps &lt;= 10000; project choice)" causality="parameter" variability="fixed" min="1" max="10000" start="1" initial="exact"/>
+    <Float64 name="L" valueReference="72" description="force disturbance observer gain; the estimate d_hat converges as exp(-L t) (Eq 24-28) (0 &lt; L; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1/s" start="10.0" initial="exact"/>
+    <Float64 name="L_r" valueReference="73" description="torque disturbance observer gain; tau_d_hat converges as exp(-L_r t) (Eq 32) (0 &lt; L_r; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1/s" start="10.0" initial="exact"/>
+    <Float64 name="K_p" valueReference="74" description="outer-loop position gain inside tanh (Eq 38) (0 &lt; K_p; Section VII)" causality="parameter" variability="fixed" unit="1/m" start="4.0" initial="exact"/>
+    <Float64 name="K_d" valueReference="75" description="outer-loop velocity gain inside tanh (Eq 38) (0 &lt; K_d; Section VII)" causality="parameter" variability="fixed" unit="s/m" start="3.0" initial="exact"/>
+    <Float64 name="lambda_1" valueReference="76" description="bound of the position term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_1; Section VII)" causality="parameter" variability="fixed" unit="m/s2" start="2.5" initial="exact"/>
+    <Float64 name="lambda_2" valueReference="77" description="bound of the velocity term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_2; Section VII)" causality="parameter" variability="fixed" unit="m/s2" start="2.5" initial="exact"/>
+    <Float64 name="zeta" valueReference="78" description="damping ratio of the command filter (Eq 51) (0 &lt; zeta; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1" start="1.0" initial="exact"/>
+    <Float64 name="omega_n" valueReference="79" description="natural frequency of the command filter (Eq 51) (0 &lt; omega_n; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="rad/s" start="10.0" initial="exact"/>
+    <Float64 name="K_r" valueReference="80" description="attitude gain K_r (times identity) of the inner loop (Eq 56, 63) (0 &lt; K_r; Section VII)" causality="parameter" variability="fixed" unit="N.m" start="5.0" initial="exact"/>
+    <Float64 name="Q_r" valueReference="81" description="rate gain, the paper's Q-acute (times identity) of the inner loop (Eq 61, 63) (0 &lt; Q_r; Section VII)" causality="parameter" variability="fixed" unit="N.m.s" start="2.0" initial="exact"/>
+    <Float64 name="K_I" valueReference="82" description="integral gain K_I (times identity) of the inner loop (Eq 56-63) (0 &lt; K_I; Section VII)" causality="parameter" variability="fixed" unit="1/(kg.m2)" start="0.003" initial="exact"/>
+    <Int32 name="use_exact_feedforward" valueReference="83" description="1: feed-forward J (R_e omega_c_dot - S(omega) R_e omega_c) (exact, docs/errata.md); 0: the paper's printed J (omega_c_dot - S(omega) omega_c) (Eq 63) (0 &lt;= use_exact_feedforward &lt;= 1; docs/errata.md erratum of Eq 62/63)" causality="parameter" variability="fixed" min="0" max="1" start="1" initial="exact"/>
+    <Float64 name="alpha" valueReference="84" description="recovery thrust fraction: F_i = alpha T_m/4 + (1 - alpha) T_m/4 phi/180 (Eq 67) (0 &lt; alpha &lt; 1; not given in the paper; project choice (model/params.py))" causality="parameter" variability="fixed" unit="1" start="0.1" initial="exact"/>
+    <Float64 name="cone_angle" valueReference="85" description="tilt below which the recovery of Section VI ends for good (Eq 65-67) (0 &lt; cone_angle &lt; 180; Section VI)" causality="parameter" variability="fixed" unit="deg" start="30.0" initial="exact"/>
+    <Int32 name="use_recovery" valueReference="86" description="1: Section VI's up-down recovery from the start of the flight until the tilt first drops to cone_angle; 0: off (0 &lt;= use_recovery &lt;= 1; Section VI)" causality="parameter" variability="fixed" min="0" max="1" start="1" initial="exact"/>
+    <Int32 name="attitude_source" valueReference="87" description="0: the controller uses the true attitude and rate; 1: the estimate inputs sigma_hat, omega_hat (position and velocity are always the true ones) (0 &lt;= attitude_source &lt;= 1; project choice)" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
+    <Int32 name="controller_variant" valueReference="88" description="0: the paper's laws as printed; 1: the limits-aware variant (priority allocation, flip-and-brake recovery, retuned attitude gains; model/variant.py) (0 &lt;= controller_variant &lt;= 1; project choice (issue 5))" causality="parameter" variability="fixed" min="0" max="1" start="0" initial="exact"/>
+    <Float64 name="att_bandwidth" valueReference="89" description="variant: natural frequency of the linearised attitude loop on the slower tilt axis; K_r = 4 att_bandwidth^2 max(J_1, J_2) (0 &lt; att_bandwidth; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="rad/s" start="20.0" initial="exact"/>
+    <Float64 name="att_damping" valueReference="90" description="variant: damping ratio of the linearised attitude loop on every axis; Q_i = att_damping sqrt(K_r J_i) (0 &lt; att_damping; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1" start="0.9" initial="exact"/>
+    <Float64 name="flip_braking" valueReference="91" description="variant: share of the largest angular acceleration used by the square-root braking curve of the flip (0 &lt; flip_braking &lt;= 1; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1" max="1.0" start="0.7" initial="exact"/>
+    <Float64 name="flip_tilt_gain" valueReference="92" description="variant: slope of the flip's desired tilt rate near upright (linear part of the braking curve) (0 &lt; flip_tilt_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" start="40.0" initial="exact"/>
+    <Float64 name="flip_rate_gain" valueReference="93" description="variant: gain of the flip's rate loop, angular acceleration per rate error (0 &lt; flip_rate_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" start="160.0" initial="exact"/>
+    <Float64 name="flip_lead_time" valueReference="94" description="variant: look-ahead of the up direction (body frame) for the choice of the flip's tilt axis while inverted (0 &lt;= flip_lead_time &lt;= 1; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.1" initial="exact"/>
+    <Float64 name="flip_thrust_gain" valueReference="95" description="variant: vertical-speed gain of the flip's thrust request (0 &lt;= flip_thrust_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" min="0.0" start="50.0" initial="exact"/>
+    <Float64 name="lag_response_time" valueReference="96" description="variant: time constant with which the lag-compensated motor commands bring the predicted thrust to the allocated one (0: within one sample); no effect without motor lag (0 &lt;= lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)" causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.005" initial="exact"/>
+    <Float64 name="flip_lag_lead" valueReference="97" description="variant: the flip's braking curve and thrust look ahead by flip_lag_lead tau_motor (the motors' lag); 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)" causality="parameter" variability="fixed" unit="1" min="0.0" max="10.0" start="1.0" initial="exact"/>
+    <Float64 name="handover_tilt" valueReference="98" description="variant: the flip hands over to the nominal law only when the tilt is below this (and the rate and fall are small) (0 &lt; handover_tilt &lt;= 45; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="deg" max="45.0" start="5.0" initial="exact"/>
+    <Float64 name="handover_rate" valueReference="99" description="variant: the flip hands over to the nominal law only when the roll/pitch rate |(omega_1, omega_2)| is below this (and the tilt and fall are small) (0 &lt; handover_rate &lt;= 10; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="rad/s" max="10.0" start="1.0" initial="exact"/>
+    <Float64 name="handover_vz" valueReference="100" description="variant: the flip hands over to the nominal law only when the vertical speed v_z is above minus this, i.e. the fall is arrested (and tilt and rate are small) (0 &lt;= handover_vz &lt;= 5; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="m/s" min="0.0" max="5.0" start="0.2" initial="exact"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies=""/>
@@ -135,29 +147,29 @@
     <Output valueReference="10" dependencies=""/>
     <Output valueReference="11" dependencies=""/>
     <Output valueReference="12" dependencies=""/>
-    <Output valueReference="34" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="35" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="36" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="37" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="38" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="39" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="40" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="41" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
-    <Output valueReference="42" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies=""/>
-    <Output valueReference="45" dependencies="25"/>
-    <Output valueReference="46" dependencies="26"/>
-    <Output valueReference="47" dependencies="27"/>
-    <Output valueReference="48" dependencies="13 14 15 16 17 18 19 20 21"/>
-    <Output valueReference="49" dependencies="13 14 15 16 17 18 19 20 21"/>
-    <Output valueReference="50" dependencies=""/>
-    <Output valueReference="51" dependencies="22 23 24"/>
-    <Output valueReference="52" dependencies="22 23 24 25 26"/>
-    <InitialUnknown valueReference="34"/>
-    <InitialUnknown valueReference="35"/>
-    <InitialUnknown valueReference="36"/>
-    <InitialUnknown valueReference="37"/>
+    <Output valueReference="13" dependencies=""/>
+    <Output valueReference="14" dependencies=""/>
+    <Output valueReference="15" dependencies=""/>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="38" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="39" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="40" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="41" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="42" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="43" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="44" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="45" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="46" dependencies=""/>
+    <Output valueReference="47" dependencies=""/>
+    <Output valueReference="48" dependencies=""/>
+    <Output valueReference="49" dependencies="29"/>
+    <Output valueReference="50" dependencies="30"/>
+    <Output valueReference="51" dependencies="31"/>
+    <Output valueReference="52" dependencies="17 18 19 20 21 22 23 24 25"/>
+    <Output valueReference="53" dependencies="17 18 19 20 21 22 23 24 25"/>
+    <Output valueReference="54" dependencies=""/>
+    <Output valueReference="55" dependencies="26 27 28"/>
+    <Output valueReference="56" dependencies="26 27 28 29 30"/>
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
@@ -173,5 +185,9 @@
     <InitialUnknown valueReference="50"/>
     <InitialUnknown valueReference="51"/>
     <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
   </ModelStructure>
 </fmiModelDescription>

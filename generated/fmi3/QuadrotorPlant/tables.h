@@ -18,38 +18,51 @@ static const VarInfo REAL_VARS[FMU_MAX1(N_REAL_VARS)] = {
     {"omega_1", KIND_STATE, 9}, /* vr 10 */
     {"omega_2", KIND_STATE, 10}, /* vr 11 */
     {"omega_3", KIND_STATE, 11}, /* vr 12 */
-    {"der(p_x)", KIND_DERIV, 0}, /* vr 13 */
-    {"der(p_y)", KIND_DERIV, 1}, /* vr 14 */
-    {"der(p_z)", KIND_DERIV, 2}, /* vr 15 */
-    {"der(v_x)", KIND_DERIV, 3}, /* vr 16 */
-    {"der(v_y)", KIND_DERIV, 4}, /* vr 17 */
-    {"der(v_z)", KIND_DERIV, 5}, /* vr 18 */
-    {"der(sigma_1)", KIND_DERIV, 6}, /* vr 19 */
-    {"der(sigma_2)", KIND_DERIV, 7}, /* vr 20 */
-    {"der(sigma_3)", KIND_DERIV, 8}, /* vr 21 */
-    {"der(omega_1)", KIND_DERIV, 9}, /* vr 22 */
-    {"der(omega_2)", KIND_DERIV, 10}, /* vr 23 */
-    {"der(omega_3)", KIND_DERIV, 11}, /* vr 24 */
-    {"F_1", KIND_INPUT, 0}, /* vr 25 */
-    {"F_2", KIND_INPUT, 1}, /* vr 26 */
-    {"F_3", KIND_INPUT, 2}, /* vr 27 */
-    {"F_4", KIND_INPUT, 3}, /* vr 28 */
-    {"d_x", KIND_INPUT, 4}, /* vr 29 */
-    {"d_y", KIND_INPUT, 5}, /* vr 30 */
-    {"d_z", KIND_INPUT, 6}, /* vr 31 */
-    {"tau_d_1", KIND_INPUT, 7}, /* vr 32 */
-    {"tau_d_2", KIND_INPUT, 8}, /* vr 33 */
-    {"tau_d_3", KIND_INPUT, 9}, /* vr 34 */
-    {"m", KIND_PARAM, 0}, /* vr 35 */
-    {"d", KIND_PARAM, 1}, /* vr 36 */
-    {"c", KIND_PARAM, 2}, /* vr 37 */
-    {"r", KIND_PARAM, 3}, /* vr 38 */
-    {"J_1", KIND_PARAM, 4}, /* vr 39 */
-    {"J_2", KIND_PARAM, 5}, /* vr 40 */
-    {"J_3", KIND_PARAM, 6}, /* vr 41 */
-    {"g", KIND_PARAM, 7}, /* vr 42 */
-    {NULL, KIND_PARAM, 0}, /* vr 43: use_motor_limits (Int32) */
-    {NULL, KIND_PARAM, 0}, /* vr 44: n_substeps (Int32) */
+    {"F_act_1", KIND_STATE, 12}, /* vr 13 */
+    {"F_act_2", KIND_STATE, 13}, /* vr 14 */
+    {"F_act_3", KIND_STATE, 14}, /* vr 15 */
+    {"F_act_4", KIND_STATE, 15}, /* vr 16 */
+    {"der(p_x)", KIND_DERIV, 0}, /* vr 17 */
+    {"der(p_y)", KIND_DERIV, 1}, /* vr 18 */
+    {"der(p_z)", KIND_DERIV, 2}, /* vr 19 */
+    {"der(v_x)", KIND_DERIV, 3}, /* vr 20 */
+    {"der(v_y)", KIND_DERIV, 4}, /* vr 21 */
+    {"der(v_z)", KIND_DERIV, 5}, /* vr 22 */
+    {"der(sigma_1)", KIND_DERIV, 6}, /* vr 23 */
+    {"der(sigma_2)", KIND_DERIV, 7}, /* vr 24 */
+    {"der(sigma_3)", KIND_DERIV, 8}, /* vr 25 */
+    {"der(omega_1)", KIND_DERIV, 9}, /* vr 26 */
+    {"der(omega_2)", KIND_DERIV, 10}, /* vr 27 */
+    {"der(omega_3)", KIND_DERIV, 11}, /* vr 28 */
+    {"der(F_act_1)", KIND_DERIV, 12}, /* vr 29 */
+    {"der(F_act_2)", KIND_DERIV, 13}, /* vr 30 */
+    {"der(F_act_3)", KIND_DERIV, 14}, /* vr 31 */
+    {"der(F_act_4)", KIND_DERIV, 15}, /* vr 32 */
+    {"F_1", KIND_INPUT, 0}, /* vr 33 */
+    {"F_2", KIND_INPUT, 1}, /* vr 34 */
+    {"F_3", KIND_INPUT, 2}, /* vr 35 */
+    {"F_4", KIND_INPUT, 3}, /* vr 36 */
+    {"d_x", KIND_INPUT, 4}, /* vr 37 */
+    {"d_y", KIND_INPUT, 5}, /* vr 38 */
+    {"d_z", KIND_INPUT, 6}, /* vr 39 */
+    {"tau_d_1", KIND_INPUT, 7}, /* vr 40 */
+    {"tau_d_2", KIND_INPUT, 8}, /* vr 41 */
+    {"tau_d_3", KIND_INPUT, 9}, /* vr 42 */
+    {"m", KIND_PARAM, 0}, /* vr 43 */
+    {"d", KIND_PARAM, 1}, /* vr 44 */
+    {"c", KIND_PARAM, 2}, /* vr 45 */
+    {"r", KIND_PARAM, 3}, /* vr 46 */
+    {"J_1", KIND_PARAM, 4}, /* vr 47 */
+    {"J_2", KIND_PARAM, 5}, /* vr 48 */
+    {"J_3", KIND_PARAM, 6}, /* vr 49 */
+    {"g", KIND_PARAM, 7}, /* vr 50 */
+    {NULL, KIND_PARAM, 0}, /* vr 51: use_motor_limits (Int32) */
+    {"tau_motor", KIND_PARAM, 9}, /* vr 52 */
+    {"drag_xy", KIND_PARAM, 10}, /* vr 53 */
+    {"drag_z", KIND_PARAM, 11}, /* vr 54 */
+    {"mass_error", KIND_PARAM, 12}, /* vr 55 */
+    {"inertia_error", KIND_PARAM, 13}, /* vr 56 */
+    {NULL, KIND_PARAM, 0}, /* vr 57: n_substeps (Int32) */
 };
 /* Int32 variables by value reference */
 static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
@@ -66,41 +79,54 @@ static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
     {NULL, KIND_PARAM, 0}, /* vr 10: omega_1 (Float64) */
     {NULL, KIND_PARAM, 0}, /* vr 11: omega_2 (Float64) */
     {NULL, KIND_PARAM, 0}, /* vr 12: omega_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 13: der(p_x) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 14: der(p_y) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 15: der(p_z) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 16: der(v_x) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 17: der(v_y) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 18: der(v_z) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 19: der(sigma_1) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 20: der(sigma_2) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 21: der(sigma_3) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 22: der(omega_1) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 23: der(omega_2) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 24: der(omega_3) (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 25: F_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 26: F_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 27: F_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 28: F_4 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 29: d_x (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 30: d_y (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 31: d_z (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 32: tau_d_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 33: tau_d_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 34: tau_d_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 35: m (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 36: d (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 37: c (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 38: r (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 39: J_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 40: J_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 41: J_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 42: g (Float64) */
-    {"use_motor_limits", KIND_PARAM, 8}, /* vr 43 */
-    {"n_substeps", KIND_PARAM, 9}, /* vr 44 */
+    {NULL, KIND_PARAM, 0}, /* vr 13: F_act_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 14: F_act_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 15: F_act_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 16: F_act_4 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 17: der(p_x) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 18: der(p_y) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 19: der(p_z) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 20: der(v_x) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 21: der(v_y) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 22: der(v_z) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 23: der(sigma_1) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 24: der(sigma_2) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 25: der(sigma_3) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 26: der(omega_1) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 27: der(omega_2) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 28: der(omega_3) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 29: der(F_act_1) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 30: der(F_act_2) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 31: der(F_act_3) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 32: der(F_act_4) (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 33: F_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 34: F_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 35: F_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 36: F_4 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 37: d_x (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 38: d_y (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 39: d_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 40: tau_d_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 41: tau_d_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 42: tau_d_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 43: m (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 44: d (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 45: c (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 46: r (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 47: J_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 48: J_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 49: J_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 50: g (Float64) */
+    {"use_motor_limits", KIND_PARAM, 8}, /* vr 51 */
+    {NULL, KIND_PARAM, 0}, /* vr 52: tau_motor (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 53: drag_xy (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 54: drag_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 55: mass_error (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 56: inertia_error (Float64) */
+    {"n_substeps", KIND_PARAM, 14}, /* vr 57 */
 };
-static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "handover_tilt", "handover_rate", "handover_vz"};
-static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 5.0, 1.0, 0.2};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2};
 static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
@@ -111,6 +137,11 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < J_3 */
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= g */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= use_motor_limits <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= tau_motor <= 1 */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= drag_xy */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= drag_z */
+    {1, 1, 1, 0, -1.0, 1.0}, /* -1 < mass_error <= 1 */
+    {1, 1, 1, 0, -1.0, 1.0}, /* -1 < inertia_error <= 1 */
     {1, 0, 1, 0, 1.0, 10000.0}, /* 1 <= n_substeps <= 10000 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < L_r */
@@ -136,6 +167,10 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_omega_dot_std */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_sigma_std */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_omega_std */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= gyro_bias */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= attitude_latency <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_gyro_bias <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_bias_std */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= controller_variant <= 1 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_bandwidth */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_damping */
@@ -144,21 +179,23 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < flip_rate_gain */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= flip_lead_time <= 1 */
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= flip_thrust_gain */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= lag_response_time <= 1 */
+    {1, 0, 1, 0, 0.0, 10.0}, /* 0 <= flip_lag_lead <= 10 */
     {1, 1, 1, 0, 0.0, 45.0}, /* 0 < handover_tilt <= 45 */
     {1, 1, 1, 0, 0.0, 10.0}, /* 0 < handover_rate <= 10 */
     {1, 0, 1, 0, 0.0, 5.0}, /* 0 <= handover_vz <= 5 */
 };
-static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0};
-static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3"};
-static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)"};
+static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3", "F_act_1", "F_act_2", "F_act_3", "F_act_4"};
+static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)", "der(F_act_1)", "der(F_act_2)", "der(F_act_3)", "der(F_act_4)"};
 static const char *const OUTPUT_NAMES[FMU_MAX1(MODEL_NY)] = {""};
 static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {""};
 static const char *const LOG_CATEGORY_NAMES[N_LOG_CATEGORIES] = {"logStatusError", "logStatusWarning", "logEvents"};
 /* the status a message of each category carries */
 static const FmuStatus LOG_CATEGORY_STATUS[N_LOG_CATEGORIES] = {FMU_ERROR, FMU_WARNING, FMU_OK};
 /* 1: a continuous state the FMU reinitialises at events (reinit = true) */
-static const unsigned char X_REINIT[MODEL_NX] = {0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0};
+static const unsigned char X_REINIT[MODEL_NX] = {0, 0, 0, 0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0};
 
 #endif

@@ -13,7 +13,8 @@ upright and at rest after T = 1 s, with the least control effort (the vehicle of
 smooth problem with one optimum)::
 
     minimise   sum_k |F_k - F_hover|^2 T/N
-    subject to x_{k+1} = RK4(x_k, F_k, T/N)   (all 12 states, Eq 7-9)
+    subject to x_{k+1} = RK4(x_k, F_k, T/N)   (all states, Eq 7-9; without motor
+                                               lag the motors' F_act stay at rest)
                F_k = [u_+, u_-, u_-, u_+],  0 <= u_+, u_- <= F_max = r m g / 4
                x(0) = tilted by 100 deg about body y, at rest at the origin,
                x(T) = upright and at rest (sigma, omega, v zero; p free)

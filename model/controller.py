@@ -235,7 +235,7 @@ def step(xc, x, est, ref, P: Symbols, h):
 
     use_v = P.controller_variant > 0.5
     active = ca.if_else(use_v, active_v, active_paper)
-    F = ca.if_else(use_v, variant.lag_compensated(F_v, xs.F_hat, P, h), F_paper)
+    F = ca.if_else(use_v, variant.lag_compensated(F_v, xs.F_hat, P), F_paper)
     F_cmd = plant.limit_motors(F, P)
     f_B_app, tau_app = plant.wrench(F_cmd, P)
 

@@ -401,10 +401,10 @@ PARAMS: tuple[Param, ...] = (
     # vehicle parameters are the model the controller uses, as m and J_i are).
     Param("lag_response_time", 0.005, "s",
           "variant: time constant with which the lag-compensated motor commands bring the "
-          "predicted thrust to the allocated one (0: within one sample); no effect "
-          "without motor lag",
+          "predicted thrust to the allocated one (gain tau_motor / lag_response_time, at "
+          "least 1); no effect without motor lag",
           "controller", "project choice (issue 11): see model/params.py", lower=0.0,
-          upper=1.0),
+          upper=1.0, lower_open=True),
     Param("flip_lag_lead", 1.0, "1",
           "variant: the flip's braking curve and thrust look ahead by flip_lag_lead "
           "tau_motor (the motors' lag); 0: no lead",

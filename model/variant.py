@@ -280,22 +280,21 @@ def recovery_active(latch, initialised, phi_deg, ready, P: Symbols):
 # --------------------------------------------------------------------------
 # motor lag (issue 11)
 # --------------------------------------------------------------------------
-def lag_compensated(F_des, F_hat, P: Symbols, h):
+def lag_compensated(F_des, F_hat, P: Symbols):
     """Motor commands that bring the predicted thrust ``F_hat`` to ``F_des``, N.
 
-    Over one sample of length ``h`` with the command ``F`` held, a motor's thrust
-    goes from ``F_hat`` to ``F + (F_hat - F) a``, ``a = exp(-h / tau_motor)``
-    (:func:`model.plant.motor_thrust`).  The variant asks that the predicted thrust
-    approach ``F_des`` with the time constant ``lag_response_time`` instead of
-    ``tau_motor``, i.e. reach ``F_des + (F_hat - F_des) c``, ``c = exp(-h /
-    lag_response_time)`` (0 for ``lag_response_time = 0``: reach it within the
-    sample), which needs ``F = F_hat + k (F_des - F_hat)``, ``k = (1 - c) / (1 -
-    a)``, never less than 1 (never slower than the motor itself).  The motor
-    limits (applied after this by the caller) cut ``F`` where the motors cannot do
-    it.  Without lag (``tau_motor = 0``) the result is ``F_des``, exactly.
+    A motor follows its command ``F`` as ``dF_act/dt = (F - F_act) / tau_motor``.
+    The variant asks that its predicted thrust approach ``F_des`` with the time
+    constant ``lag_response_time`` instead, ``dF_act/dt = (F_des - F_act) /
+    lag_response_time``, which needs ``F = F_hat + k (F_des - F_hat)`` with ``k =
+    tau_motor / lag_response_time``, never less than 1 (never slower than the
+    motor itself).  The motor limits (applied after this by the caller) cut ``F``
+    where the motors cannot do it, so in a large manoeuvre the command is the
+    limit and the thrust moves at the motors' own pace.  The gain is the
+    continuous-time one: the command does not depend on the length of the coming
+    step, which the FMU does not know when it evaluates its outputs (a deadbeat
+    ``1 / (1 - exp(-h / tau_motor))`` would).  Without lag (``tau_motor = 0``) the
+    result is ``F_des``, exactly.
     """
-    a = plant.motor_decay(h, P)
-    c = ca.if_else(P.lag_response_time > 0,
-                   ca.exp(-h / ca.fmax(P.lag_response_time, mrp.TINY)), 0)
-    k = ca.fmax(1, (1 - c) / ca.fmax(1 - a, mrp.TINY))
+    k = ca.fmax(1, P.tau_motor / P.lag_response_time)
     return ca.if_else(plant.has_motor_lag(P), F_hat + k * (F_des - F_hat), F_des)

@@ -5,9 +5,11 @@ ideal vehicle's results unchanged, bit for bit, at its default parameters.
 "Unchanged" needs a record of what the FMUs did before the change: this script
 flies a fixed set of runs and writes every plant state (``p, v, sigma, omega``)
 at every communication point to ``tests/data/ideal_vehicle.npz``, together with
-the commit and the platform it was produced on.  It was run on the commit
-*before* the realistic vehicle entered the model (see ``commit`` in the file);
-``tests/test_realistic.py`` flies the same runs with today's FMUs and compares.
+the commit and the platform it was produced on.  It was run on main *before* the
+realistic vehicle entered the model: first on c192f0d, then on 5569409 (the new
+FMI layer), which recorded the same trajectories bit for bit; the file holds the
+second (``commit`` in the file).  ``tests/test_realistic.py`` flies the same runs
+with the FMUs of the checkout and compares.
 
 Usage (in a checkout whose FMUs are to be recorded)::
 

@@ -64,7 +64,10 @@ def _fmu_jacobian(plant_fmu, values, x, u) -> np.ndarray:
 
 PARAMETER_SETS = {"defaults": {},
                   "other vehicle": {"m": 0.7, "J_1": 6e-3, "J_3": 1.1e-2, "c": 0.05,
-                                    "use_motor_limits": 0}}
+                                    "use_motor_limits": 0},
+                  # issue 11: motor lag, drag, model error
+                  "realistic vehicle": {"tau_motor": 0.04, "drag_xy": 0.1, "drag_z": 0.05,
+                                        "mass_error": 0.1, "inertia_error": -0.1}}
 
 
 @pytest.mark.parametrize("case", list(PARAMETER_SETS))
@@ -81,7 +84,7 @@ def test_imported_plant_equals_the_model_and_its_derivatives(plant_fmu, unzipped
     n = 20
     for i in range(n):
         x = np.concatenate([rng.uniform(-5, 5, 6), rng.normal(size=3) * rng.uniform(0.1, 1.5),
-                            rng.uniform(-10, 10, 3)])
+                            rng.uniform(-10, 10, 3), rng.uniform(0, 4, 4)])  # ..., F_act
         u = np.concatenate([rng.uniform(0, 5, 4), rng.uniform(-1, 1, 3),
                             rng.uniform(-0.05, 0.05, 3)])
         want = np.asarray(ode(x, u, p), float).ravel()

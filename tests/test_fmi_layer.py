@@ -26,7 +26,7 @@ MOTORS = [s.name for s in plant.MOTORS]
 DISTURBANCES = [s.name for s in plant.DISTURBANCES]
 CONTROL_OUT = [s.name for s in closed_loop.OUTPUTS]
 INPUTS = [s.name for s in closed_loop.INPUTS]
-PAPER_X0 = dict(zip(STATES, [2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * math.pi, 0]))
+PAPER_X0 = dict(zip(STATES, [2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * math.pi, 0, 0, 0, 0, 0]))
 DEFAULTS = params.defaults()
 
 
@@ -477,9 +477,12 @@ def test_outputs_do_not_depend_on_the_step_size():
     rng = np.random.default_rng(5)
     for _ in range(20):
         xc = np.asarray(controller.start(), float)
-        x, u = rng.normal(size=plant.NX), rng.normal(size=closed_loop.NU)
-        a = c(xc, x, u, params.vector(), 1e-3)
-        b = c(xc, x, u, params.vector(), 7.3e-3)
+        x, u = rng.normal(size=len(plant.RIGID_BODY)), rng.normal(size=closed_loop.NU)
+        # the variant with motor lag too: its lag compensation does not use h either
+        pv = params.vector({"controller_variant": 1, "tau_motor": 0.04} if _ % 2 else {})
+        xc = controller.STATES.replace(xc, F_hat=rng.uniform(0, 3, 4))
+        a = c(xc, x, u, pv, 1e-3)
+        b = c(xc, x, u, pv, 7.3e-3)
         assert np.array_equal(a[0], b[0]) and np.array_equal(a[2], b[2])
 
 

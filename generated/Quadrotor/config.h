@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_GUID "{121ed603-3332-5ae1-8805-7b29e423dcc3}"
+#define MODEL_GUID "{fb4b198a-012a-51fb-bdfd-eaa79904f11d}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 0 /* Model Exchange: model_derivatives */

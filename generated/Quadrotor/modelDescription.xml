@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Quadrotor"
-  guid="{121ed603-3332-5ae1-8805-7b29e423dcc3}"
+  guid="{fb4b198a-012a-51fb-bdfd-eaa79904f11d}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"
@@ -421,8 +421,8 @@
       <Real unit="1/s" min="0.0" start="50.0"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="lag_response_time" valueReference="89" causality="parameter" variability="fixed" initial="exact" description="variant: time constant with which the lag-compensated motor commands bring the predicted thrust to the allocated one (0: within one sample); no effect without motor lag (0 &lt;= lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)">
-      <Real unit="s" min="0.0" max="1.0" start="0.005"/>
+    <ScalarVariable name="lag_response_time" valueReference="89" causality="parameter" variability="fixed" initial="exact" description="variant: time constant with which the lag-compensated motor commands bring the predicted thrust to the allocated one (gain tau_motor / lag_response_time, at least 1); no effect without motor lag (0 &lt; lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)">
+      <Real unit="s" max="1.0" start="0.005"/>
     </ScalarVariable>
     <!-- 97 -->
     <ScalarVariable name="flip_lag_lead" valueReference="90" causality="parameter" variability="fixed" initial="exact" description="variant: the flip's braking curve and thrust look ahead by flip_lag_lead tau_motor (the motors' lag); 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)">

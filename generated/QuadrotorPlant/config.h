@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_GUID "{db66d37b-8f9c-51f8-8afd-84b25eeca652}"
+#define MODEL_GUID "{24ef0e36-76d3-567a-bd8d-b71d196dc5bf}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 1 /* Model Exchange: model_derivatives */

@@ -265,7 +265,7 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < flip_rate_gain */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= flip_lead_time <= 1 */
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= flip_thrust_gain */
-    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= lag_response_time <= 1 */
+    {1, 1, 1, 0, 0.0, 1.0}, /* 0 < lag_response_time <= 1 */
     {1, 0, 1, 0, 0.0, 10.0}, /* 0 <= flip_lag_lead <= 10 */
     {1, 1, 1, 0, 0.0, 45.0}, /* 0 < handover_tilt <= 45 */
     {1, 1, 1, 0, 0.0, 10.0}, /* 0 < handover_rate <= 10 */

@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_INSTANTIATION_TOKEN "{e5b96fb1-185c-5065-80f9-a95a895af0ca}"
+#define MODEL_INSTANTIATION_TOKEN "{5e20cb31-ea94-587e-9c4a-be3242d5f9e5}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX QuadrotorPlant_fmi3_

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="QuadrotorPlant"
-  instantiationToken="{e5b96fb1-185c-5065-80f9-a95a895af0ca}"
+  instantiationToken="{5e20cb31-ea94-587e-9c4a-be3242d5f9e5}"
   description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat">

@@ -1,8 +1,8 @@
 """Sensor models and the full MRP-EKF step (Section III), symbolic.
 
-:func:`exports` lists the SX functions ``sensor_attitude`` and ``ekf_step``;
-:func:`sample_function` builds ``estimator_sample`` from them as CasADi call
-nodes, so that the generated C calls them instead of inlining them a second
+:func:`exports` lists the SX functions ``sensor_attitude``, ``ekf_step`` and
+``ekf_bias_step``; :func:`sample_function` builds ``estimator_sample`` (and
+``estimator_bias_sample``) from them as CasADi call nodes, so that the generated C calls them instead of inlining them a second
 time (``generated/c/mrpquad_estimator.c``).
 
 ``sensor_attitude``
@@ -35,10 +35,18 @@ time (``generated/c/mrpquad_estimator.c``).
     freedom for a consistent filter); ``meas_shadow`` is 1 when the rule used
     the shadow of the measured MRP.
 
-``estimator_sample``
+``ekf_bias_step``
+    The same with the gyro bias in the state (``ekf_gyro_bias = 1``, issue 11):
+    ``x[9] = [sigma, omega, b]``, ``P[9x9]``; the gyro measures ``omega + b``, so
+    ``H = [[I, 0, 0], [0, I, I]]`` with an attitude solution and ``[0, I, I]``
+    without; the shadow switch maps the attitude block only (b, like omega, is
+    a body-frame quantity the switch does not touch).
+
+``estimator_sample``, ``estimator_bias_sample``
     ``(x, P, tau, tau_d, sigma_true, omega_true, noise[7], have_attitude, p, Ts)
     -> (x_next, P_next, z)``: the sensors and the EKF of one sample
-    (:func:`sample_function`), with the noise row laid out as :data:`NOISE`.
+    (:func:`sample_function`), with the noise row laid out as :data:`NOISE`
+    (its gyro part carries the flight's constant bias as well as the noise).
 """
 from __future__ import annotations
 
@@ -62,7 +70,8 @@ MEASUREMENT = Layout(
 
 #: The noise row of one sample of ``estimator_sample`` (drawn by the Python side).
 NOISE = Layout(
-    vector("gyro", "123", "rad/s", "additive gyro noise"),
+    vector("gyro", "123", "rad/s", "additive gyro error: the white noise of the sample plus "
+           "the flight's constant bias"),
     vector("attitude_rotvec", "123", "rad",
            "rotation vector of the attitude solution's error, body axes"),
     scalar("use_shadow", "1", "1: an attitude solution with |sigma| above "
@@ -97,11 +106,16 @@ def sensor_attitude(sigma_true, noise_rotvec, use_shadow, P: Symbols):
     return ca.if_else(report_shadow, mrp.shadow(s), s)
 
 
-def switch_state(x, P_cov):
-    """Eq 20-21: ``x, P`` in the shadow set when ``|sigma| > 1``, else unchanged."""
-    s = ekf.STATES.split(x)
+def switch_state(x, P_cov, with_bias: bool = False):
+    """Eq 20-21: ``x, P`` in the shadow set when ``|sigma| > 1``, else unchanged.
+
+    Only sigma changes, so the covariance map is ``T P T'`` with ``T = blkdiag(S,
+    I)`` over the rest of the state (the rate, and the bias when estimated;
+    :func:`model.mrp.shadow_covariance`)."""
+    L = ekf.states(with_bias)
+    s = L.split(x)
     out = ca.dot(s.sigma, s.sigma) > 1
-    xs = ekf.STATES.assemble(sigma=mrp.shadow(s.sigma), omega=s.omega)
+    xs = L.assemble({**s, "sigma": mrp.shadow(s.sigma)})
     return (ca.if_else(out, xs, x),
             ca.if_else(out, mrp.shadow_covariance(s.sigma, P_cov), P_cov))
 
@@ -155,28 +169,35 @@ def _joseph(P_cov, H, Rm, y):
     return K @ y, 0.5 * (Pp + Pp.T), nis
 
 
-def ekf_step(x, P_cov, tau, tau_d, z, have_attitude, P: Symbols, Ts):
-    """One sample of the MRP-EKF (see the module docstring).  Returns a dict."""
+def ekf_step(x, P_cov, tau, tau_d, z, have_attitude, P: Symbols, Ts, with_bias: bool = False):
+    """One sample of the MRP-EKF (see the module docstring).  Returns a dict.
+
+    ``with_bias``: the filter state is ``[sigma, omega, b]`` and the gyro measures
+    ``omega + b`` (:func:`model.ekf.H`); the bias is corrected through its
+    covariance with the rate and, via the kinematics, with the attitude."""
+    L = ekf.states(with_bias)
     Q = process_noise(P, Ts)
-    xp, Pp = ekf.predict(x, P_cov, tau, tau_d, Q, P, Ts)          # (a) Eq 11-12
-    xp, Pp = switch_state(xp, Pp)                                  # (b) Eq 20-21
-    prior, meas = ekf.STATES.split(xp), MEASUREMENT.split(z)
+    xp, Pp = ekf.predict(x, P_cov, tau, tau_d, Q, P, Ts, with_bias)  # (a) Eq 11-12
+    xp, Pp = switch_state(xp, Pp, with_bias)                          # (b) Eq 20-21
+    prior, meas = L.split(xp), MEASUREMENT.split(z)
     sigma_hat = prior.sigma
     y1, meas_shadow = residual(meas.sigma_meas, sigma_hat)         # (c) Eq 22 + rule
-    y2 = meas.omega_meas - prior.omega
+    gyro_hat = prior.omega + prior.b if with_bias else prior.omega
+    y2 = meas.omega_meas - gyro_hat
     r_att = attitude_noise_variance(sigma_hat, P)
     r_gyro = P.sensor_gyro_std ** 2
     # (d) full measurement (Eq 18-19) ...
     R_full = ca.diag(ca.vertcat(r_att, r_att, r_att, r_gyro, r_gyro, r_gyro))
     y_full = ca.vertcat(y1, y2)
-    dx_f, P_f, nis_f = _joseph(Pp, ekf.H(), R_full, y_full)
-    # ... and gyro only
-    H_g = ca.horzcat(ca.SX.zeros(3, 3), ca.SX.eye(3))
+    H_full = ekf.H(with_bias)
+    dx_f, P_f, nis_f = _joseph(Pp, H_full, R_full, y_full)
+    # ... and gyro only (the rows of H that measure the rate)
+    H_g = H_full[3:6, :] if with_bias else ca.horzcat(ca.SX.zeros(3, 3), ca.SX.eye(3))
     dx_g, P_g, nis_g = _joseph(Pp, H_g, r_gyro * ca.SX.eye(3), y2)
     have = have_attitude > 0.5
     x_up = xp + ca.if_else(have, dx_f, dx_g)                      # Eq 13
     P_up = ca.if_else(have, P_f, P_g)
-    x_next, P_next = switch_state(x_up, P_up)                      # (e) Eq 20-21
+    x_next, P_next = switch_state(x_up, P_up, with_bias)           # (e) Eq 20-21
     return {
         "x_next": x_next, "P_next": P_next, "x_prior": xp, "P_prior": Pp,
         "residual": MEASUREMENT.assemble(sigma_meas=ca.if_else(have, y1, ca.SX.zeros(3)),
@@ -193,22 +214,21 @@ def exports() -> list[tuple[str, dict, dict]]:
     sigma = ca.SX.sym("sigma_true", 3)
     noise = ca.SX.sym("noise_rotvec", 3)
     use_shadow = ca.SX.sym("use_shadow")
-    x = ca.SX.sym("x", ekf.NXA)
-    Pc = ca.SX.sym("P", ekf.NXA, ekf.NXA)
     tau = ca.SX.sym("tau", 3)
     tau_d = ca.SX.sym("tau_d", 3)
     z = ca.SX.sym("z", len(MEASUREMENT))
     have = ca.SX.sym("have_attitude")
     Ts = ca.SX.sym("Ts")
-    return [
-        ("sensor_attitude",
-         {"sigma_true": sigma, "noise_rotvec": noise, "use_shadow": use_shadow, "p": P.p},
-         {"sigma_meas": sensor_attitude(sigma, noise, use_shadow, P)}),
-        ("ekf_step",
-         {"x": x, "P": Pc, "tau": tau, "tau_d": tau_d, "z": z, "have_attitude": have,
-          "p": P.p, "Ts": Ts},
-         ekf_step(x, Pc, tau, tau_d, z, have, P, Ts)),
-    ]
+    out = [("sensor_attitude",
+            {"sigma_true": sigma, "noise_rotvec": noise, "use_shadow": use_shadow, "p": P.p},
+            {"sigma_meas": sensor_attitude(sigma, noise, use_shadow, P)})]
+    for name, with_bias in (("ekf_step", False), ("ekf_bias_step", True)):
+        n = len(ekf.states(with_bias))
+        x, Pc = ca.SX.sym("x", n), ca.SX.sym("P", n, n)
+        out.append((name, {"x": x, "P": Pc, "tau": tau, "tau_d": tau_d, "z": z,
+                           "have_attitude": have, "p": P.p, "Ts": Ts},
+                    ekf_step(x, Pc, tau, tau_d, z, have, P, Ts, with_bias)))
+    return out
 
 
 def sample_function(sensor: ca.Function, step: ca.Function, name: str) -> ca.Function:
@@ -224,7 +244,8 @@ def sample_function(sensor: ca.Function, step: ca.Function, name: str) -> ca.Fun
     is theirs, bit for bit.
     """
     sx = ca.MX.sym
-    x, Pc = sx("x", ekf.NXA), sx("P", ekf.NXA, ekf.NXA)
+    n_x = step.size1_in("x")  # 6, or 9 with the gyro bias (ekf_bias_step)
+    x, Pc = sx("x", n_x), sx("P", n_x, n_x)
     tau, tau_d = sx("tau", 3), sx("tau_d", 3)
     sigma, omega = sx("sigma_true", 3), sx("omega_true", 3)
     noise, have, p, Ts = sx("noise", len(NOISE)), sx("have_attitude"), sx("p", NP), sx("Ts")

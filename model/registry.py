@@ -110,6 +110,7 @@ def _ekf() -> list[ca.Function]:
     Q = ca.SX.sym("Q", ekf.NW, ekf.NW)
     Ts = ca.SX.sym("Ts")
     xn, Pn = ekf.predict(x, Pc, tau, tau_d, Q, P, Ts)
+    xb = ca.SX.sym("x", ekf.NXB)
     return [
         _fn("ekf_f", {"x": x, "tau": tau, "tau_d": tau_d, "p": P.p},
             {"xdot": ekf.f(x, tau, tau_d, P)}),
@@ -119,6 +120,11 @@ def _ekf() -> list[ca.Function]:
         _fn("ekf_predict",
             {"x": x, "P": Pc, "tau": tau, "tau_d": tau_d, "Q": Q, "p": P.p, "Ts": Ts},
             {"x_next": xn, "P_next": Pn}),
+        # the filter with the gyro bias in its state (issue 11)
+        _fn("ekf_bias_f", {"x": xb, "tau": tau, "tau_d": tau_d, "p": P.p},
+            {"xdot": ekf.f(xb, tau, tau_d, P, True)}),
+        _fn("ekf_bias_jacobian", {"x": xb, "tau": tau, "tau_d": tau_d, "p": P.p},
+            {"F": ekf.F(xb, tau, tau_d, P, True)}),
     ]
 
 
@@ -142,9 +148,12 @@ def _control() -> list[ca.Function]:
 
 
 def _estimator() -> list[ca.Function]:
-    sensor, step = (_fn(name, inputs, outputs) for name, inputs, outputs in estimator.exports())
+    sensor, step, bias_step = (_fn(name, inputs, outputs)
+                               for name, inputs, outputs in estimator.exports())
     # calls sensor and step (CasADi call nodes): their C once, called, not inlined again
-    return [sensor, step, estimator.sample_function(sensor, step, PREFIX + "estimator_sample")]
+    return [sensor, step, bias_step,
+            estimator.sample_function(sensor, step, PREFIX + "estimator_sample"),
+            estimator.sample_function(sensor, bias_step, PREFIX + "estimator_bias_sample")]
 
 
 #: module name -> factory; the order is the order of generation.

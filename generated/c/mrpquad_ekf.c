@@ -33,12 +33,16 @@ extern "C" {
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
+#define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_s5 CASADI_PREFIX(s5)
+#define casadi_s6 CASADI_PREFIX(s6)
+#define casadi_s7 CASADI_PREFIX(s7)
 #define casadi_sq CASADI_PREFIX(sq)
 
 /* Symbol visibility in DLLs */
@@ -73,6 +77,8 @@ static const casadi_int casadi_s2[3] = {56, 1, 1};
 static const casadi_int casadi_s3[3] = {6, 6, 1};
 static const casadi_int casadi_s4[3] = {3, 3, 1};
 static const casadi_int casadi_s5[3] = {1, 1, 1};
+static const casadi_int casadi_s6[3] = {9, 1, 1};
+static const casadi_int casadi_s7[3] = {9, 9, 1};
 
 /* mrpquad_ekf_f:(x[6],tau[3],tau_d[3],p[56])->(xdot[6]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -4217,6 +4223,486 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_predict_work(casadi_int *sz_arg, casadi_int
 CASADI_SYMBOL_EXPORT int mrpquad_ekf_predict_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* mrpquad_ekf_bias_f:(x[9],tau[3],tau_d[3],p[56])->(xdot[9]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12;
+  a00=2.5000000000000000e-01;
+  a01=1.;
+  a02=arg[0]? arg[0][0] : 0;
+  a03=casadi_sq(a02);
+  a04=arg[0]? arg[0][1] : 0;
+  a05=casadi_sq(a04);
+  a03=(a03+a05);
+  a05=arg[0]? arg[0][2] : 0;
+  a06=casadi_sq(a05);
+  a03=(a03+a06);
+  a01=(a01-a03);
+  a03=(2.*a02);
+  a06=(a03*a02);
+  a06=(a01+a06);
+  a06=(a00*a06);
+  a07=arg[0]? arg[0][3] : 0;
+  a06=(a06*a07);
+  a08=(-a05);
+  a08=(2.*a08);
+  a09=(a03*a04);
+  a08=(a08+a09);
+  a08=(a00*a08);
+  a09=arg[0]? arg[0][4] : 0;
+  a08=(a08*a09);
+  a06=(a06+a08);
+  a08=(2.*a04);
+  a10=(a03*a05);
+  a10=(a08+a10);
+  a10=(a00*a10);
+  a11=arg[0]? arg[0][5] : 0;
+  a10=(a10*a11);
+  a06=(a06+a10);
+  if (res[0]!=0) res[0][0]=a06;
+  a06=(2.*a05);
+  a10=(a08*a02);
+  a10=(a06+a10);
+  a10=(a00*a10);
+  a10=(a10*a07);
+  a12=(a08*a04);
+  a12=(a01+a12);
+  a12=(a00*a12);
+  a12=(a12*a09);
+  a10=(a10+a12);
+  a12=(-a02);
+  a12=(2.*a12);
+  a08=(a08*a05);
+  a12=(a12+a08);
+  a12=(a00*a12);
+  a12=(a12*a11);
+  a10=(a10+a12);
+  if (res[0]!=0) res[0][1]=a10;
+  a10=(-a04);
+  a10=(2.*a10);
+  a02=(a06*a02);
+  a10=(a10+a02);
+  a10=(a00*a10);
+  a10=(a10*a07);
+  a04=(a06*a04);
+  a03=(a03+a04);
+  a03=(a00*a03);
+  a03=(a03*a09);
+  a10=(a10+a03);
+  a06=(a06*a05);
+  a01=(a01+a06);
+  a00=(a00*a01);
+  a00=(a00*a11);
+  a10=(a10+a00);
+  if (res[0]!=0) res[0][2]=a10;
+  a10=arg[3]? arg[3][5] : 0;
+  a00=(a10*a09);
+  a01=(a11*a00);
+  a06=arg[3]? arg[3][6] : 0;
+  a05=(a06*a11);
+  a03=(a09*a05);
+  a01=(a01-a03);
+  a03=arg[1]? arg[1][0] : 0;
+  a01=(a01+a03);
+  a03=arg[2]? arg[2][0] : 0;
+  a01=(a01+a03);
+  a03=arg[3]? arg[3][4] : 0;
+  a01=(a01/a03);
+  if (res[0]!=0) res[0][3]=a01;
+  a05=(a07*a05);
+  a03=(a03*a07);
+  a11=(a11*a03);
+  a05=(a05-a11);
+  a11=arg[1]? arg[1][1] : 0;
+  a05=(a05+a11);
+  a11=arg[2]? arg[2][1] : 0;
+  a05=(a05+a11);
+  a05=(a05/a10);
+  if (res[0]!=0) res[0][4]=a05;
+  a09=(a09*a03);
+  a07=(a07*a00);
+  a09=(a09-a07);
+  a07=arg[1]? arg[1][2] : 0;
+  a09=(a09+a07);
+  a07=arg[2]? arg[2][2] : 0;
+  a09=(a09+a07);
+  a09=(a09/a06);
+  if (res[0]!=0) res[0][5]=a09;
+  a09=0.;
+  if (res[0]!=0) res[0][6]=a09;
+  if (res[0]!=0) res[0][7]=a09;
+  if (res[0]!=0) res[0][8]=a09;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_f_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_ekf_bias_f_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_ekf_bias_f_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_ekf_bias_f_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int mrpquad_ekf_bias_f_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int mrpquad_ekf_bias_f_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real mrpquad_ekf_bias_f_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* mrpquad_ekf_bias_f_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "tau";
+    case 2: return "tau_d";
+    case 3: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* mrpquad_ekf_bias_f_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "xdot";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_ekf_bias_f_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_ekf_bias_f_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_f_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_f_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* mrpquad_ekf_bias_jacobian:(x[9],tau[3],tau_d[3],p[56])->(F[9x9]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
+  a00=arg[0]? arg[0][3] : 0;
+  a01=2.5000000000000000e-01;
+  a02=4.;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=(a02*a03);
+  a05=(2.*a03);
+  a04=(a04-a05);
+  a04=(a01*a04);
+  a04=(a00*a04);
+  a06=arg[0]? arg[0][4] : 0;
+  a07=5.0000000000000000e-01;
+  a08=arg[0]? arg[0][1] : 0;
+  a09=(a07*a08);
+  a10=(a06*a09);
+  a04=(a04+a10);
+  a11=arg[0]? arg[0][5] : 0;
+  a12=arg[0]? arg[0][2] : 0;
+  a13=(a07*a12);
+  a14=(a11*a13);
+  a04=(a04+a14);
+  if (res[0]!=0) res[0][0]=a04;
+  a04=(a00*a09);
+  a15=(a07*a03);
+  a16=(a06*a15);
+  a17=(a04-a16);
+  a18=-5.0000000000000000e-01;
+  a19=(a18*a11);
+  a17=(a17+a19);
+  if (res[0]!=0) res[0][1]=a17;
+  a17=(a00*a13);
+  a19=(a07*a06);
+  a19=(a17+a19);
+  a20=(a11*a15);
+  a19=(a19-a20);
+  if (res[0]!=0) res[0][2]=a19;
+  a19=0.;
+  if (res[0]!=0) res[0][3]=a19;
+  if (res[0]!=0) res[0][4]=a19;
+  if (res[0]!=0) res[0][5]=a19;
+  if (res[0]!=0) res[0][6]=a19;
+  if (res[0]!=0) res[0][7]=a19;
+  if (res[0]!=0) res[0][8]=a19;
+  a16=(a16-a04);
+  a04=(a07*a11);
+  a16=(a16+a04);
+  if (res[0]!=0) res[0][9]=a16;
+  a15=(a00*a15);
+  a16=(a02*a08);
+  a04=(2.*a08);
+  a16=(a16-a04);
+  a16=(a01*a16);
+  a16=(a06*a16);
+  a16=(a15+a16);
+  a16=(a16+a14);
+  if (res[0]!=0) res[0][10]=a16;
+  a16=(a18*a00);
+  a13=(a06*a13);
+  a16=(a16+a13);
+  a09=(a11*a09);
+  a16=(a16-a09);
+  if (res[0]!=0) res[0][11]=a16;
+  if (res[0]!=0) res[0][12]=a19;
+  if (res[0]!=0) res[0][13]=a19;
+  if (res[0]!=0) res[0][14]=a19;
+  if (res[0]!=0) res[0][15]=a19;
+  if (res[0]!=0) res[0][16]=a19;
+  if (res[0]!=0) res[0][17]=a19;
+  a18=(a18*a06);
+  a18=(a18-a17);
+  a18=(a18+a20);
+  if (res[0]!=0) res[0][18]=a18;
+  a07=(a07*a00);
+  a07=(a07-a13);
+  a07=(a07+a09);
+  if (res[0]!=0) res[0][19]=a07;
+  a15=(a15+a10);
+  a02=(a02*a12);
+  a10=(2.*a12);
+  a02=(a02-a10);
+  a02=(a01*a02);
+  a02=(a11*a02);
+  a15=(a15+a02);
+  if (res[0]!=0) res[0][20]=a15;
+  if (res[0]!=0) res[0][21]=a19;
+  if (res[0]!=0) res[0][22]=a19;
+  if (res[0]!=0) res[0][23]=a19;
+  if (res[0]!=0) res[0][24]=a19;
+  if (res[0]!=0) res[0][25]=a19;
+  if (res[0]!=0) res[0][26]=a19;
+  a15=1.;
+  a02=casadi_sq(a03);
+  a07=casadi_sq(a08);
+  a02=(a02+a07);
+  a07=casadi_sq(a12);
+  a02=(a02+a07);
+  a15=(a15-a02);
+  a02=(a05*a03);
+  a02=(a15+a02);
+  a02=(a01*a02);
+  if (res[0]!=0) res[0][27]=a02;
+  a02=(a04*a03);
+  a02=(a10+a02);
+  a02=(a01*a02);
+  if (res[0]!=0) res[0][28]=a02;
+  a02=(-a08);
+  a02=(2.*a02);
+  a07=(a10*a03);
+  a02=(a02+a07);
+  a02=(a01*a02);
+  if (res[0]!=0) res[0][29]=a02;
+  if (res[0]!=0) res[0][30]=a19;
+  a02=arg[3]? arg[3][6] : 0;
+  a07=(a02*a11);
+  a09=arg[3]? arg[3][4] : 0;
+  a13=(a11*a09);
+  a13=(a07-a13);
+  a18=arg[3]? arg[3][5] : 0;
+  a13=(a13/a18);
+  if (res[0]!=0) res[0][31]=a13;
+  a13=(a06*a09);
+  a20=(a18*a06);
+  a13=(a13-a20);
+  a13=(a13/a02);
+  if (res[0]!=0) res[0][32]=a13;
+  if (res[0]!=0) res[0][33]=a19;
+  if (res[0]!=0) res[0][34]=a19;
+  if (res[0]!=0) res[0][35]=a19;
+  a13=(-a12);
+  a13=(2.*a13);
+  a17=(a05*a08);
+  a13=(a13+a17);
+  a13=(a01*a13);
+  if (res[0]!=0) res[0][36]=a13;
+  a13=(a04*a08);
+  a13=(a15+a13);
+  a13=(a01*a13);
+  if (res[0]!=0) res[0][37]=a13;
+  a08=(a10*a08);
+  a08=(a05+a08);
+  a08=(a01*a08);
+  if (res[0]!=0) res[0][38]=a08;
+  a11=(a11*a18);
+  a11=(a11-a07);
+  a11=(a11/a09);
+  if (res[0]!=0) res[0][39]=a11;
+  if (res[0]!=0) res[0][40]=a19;
+  a11=(a09*a00);
+  a07=(a00*a18);
+  a07=(a11-a07);
+  a07=(a07/a02);
+  if (res[0]!=0) res[0][41]=a07;
+  if (res[0]!=0) res[0][42]=a19;
+  if (res[0]!=0) res[0][43]=a19;
+  if (res[0]!=0) res[0][44]=a19;
+  a05=(a05*a12);
+  a05=(a04+a05);
+  a05=(a01*a05);
+  if (res[0]!=0) res[0][45]=a05;
+  a03=(-a03);
+  a03=(2.*a03);
+  a04=(a04*a12);
+  a03=(a03+a04);
+  a03=(a01*a03);
+  if (res[0]!=0) res[0][46]=a03;
+  a10=(a10*a12);
+  a15=(a15+a10);
+  a01=(a01*a15);
+  if (res[0]!=0) res[0][47]=a01;
+  a06=(a06*a02);
+  a20=(a20-a06);
+  a20=(a20/a09);
+  if (res[0]!=0) res[0][48]=a20;
+  a00=(a00*a02);
+  a00=(a00-a11);
+  a00=(a00/a18);
+  if (res[0]!=0) res[0][49]=a00;
+  if (res[0]!=0) res[0][50]=a19;
+  if (res[0]!=0) res[0][51]=a19;
+  if (res[0]!=0) res[0][52]=a19;
+  if (res[0]!=0) res[0][53]=a19;
+  if (res[0]!=0) res[0][54]=a19;
+  if (res[0]!=0) res[0][55]=a19;
+  if (res[0]!=0) res[0][56]=a19;
+  if (res[0]!=0) res[0][57]=a19;
+  if (res[0]!=0) res[0][58]=a19;
+  if (res[0]!=0) res[0][59]=a19;
+  if (res[0]!=0) res[0][60]=a19;
+  if (res[0]!=0) res[0][61]=a19;
+  if (res[0]!=0) res[0][62]=a19;
+  if (res[0]!=0) res[0][63]=a19;
+  if (res[0]!=0) res[0][64]=a19;
+  if (res[0]!=0) res[0][65]=a19;
+  if (res[0]!=0) res[0][66]=a19;
+  if (res[0]!=0) res[0][67]=a19;
+  if (res[0]!=0) res[0][68]=a19;
+  if (res[0]!=0) res[0][69]=a19;
+  if (res[0]!=0) res[0][70]=a19;
+  if (res[0]!=0) res[0][71]=a19;
+  if (res[0]!=0) res[0][72]=a19;
+  if (res[0]!=0) res[0][73]=a19;
+  if (res[0]!=0) res[0][74]=a19;
+  if (res[0]!=0) res[0][75]=a19;
+  if (res[0]!=0) res[0][76]=a19;
+  if (res[0]!=0) res[0][77]=a19;
+  if (res[0]!=0) res[0][78]=a19;
+  if (res[0]!=0) res[0][79]=a19;
+  if (res[0]!=0) res[0][80]=a19;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_jacobian_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_ekf_bias_jacobian_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_ekf_bias_jacobian_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_ekf_bias_jacobian_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int mrpquad_ekf_bias_jacobian_n_in(void) { return 4;}
+
+CASADI_SYMBOL_EXPORT casadi_int mrpquad_ekf_bias_jacobian_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real mrpquad_ekf_bias_jacobian_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* mrpquad_ekf_bias_jacobian_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "tau";
+    case 2: return "tau_d";
+    case 3: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* mrpquad_ekf_bias_jacobian_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "F";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_ekf_bias_jacobian_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s6;
+    case 1: return casadi_s1;
+    case 2: return casadi_s1;
+    case 3: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_ekf_bias_jacobian_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 4*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;

@@ -89,6 +89,42 @@ int mrpquad_ekf_predict_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casad
 #define mrpquad_ekf_predict_SZ_RES 2
 #define mrpquad_ekf_predict_SZ_IW 0
 #define mrpquad_ekf_predict_SZ_W 0
+int mrpquad_ekf_bias_f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int mrpquad_ekf_bias_f_checkout(void);
+void mrpquad_ekf_bias_f_release(int mem);
+void mrpquad_ekf_bias_f_incref(void);
+void mrpquad_ekf_bias_f_decref(void);
+casadi_int mrpquad_ekf_bias_f_n_in(void);
+casadi_int mrpquad_ekf_bias_f_n_out(void);
+casadi_real mrpquad_ekf_bias_f_default_in(casadi_int i);
+const char* mrpquad_ekf_bias_f_name_in(casadi_int i);
+const char* mrpquad_ekf_bias_f_name_out(casadi_int i);
+const casadi_int* mrpquad_ekf_bias_f_sparsity_in(casadi_int i);
+const casadi_int* mrpquad_ekf_bias_f_sparsity_out(casadi_int i);
+int mrpquad_ekf_bias_f_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int mrpquad_ekf_bias_f_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define mrpquad_ekf_bias_f_SZ_ARG 4
+#define mrpquad_ekf_bias_f_SZ_RES 1
+#define mrpquad_ekf_bias_f_SZ_IW 0
+#define mrpquad_ekf_bias_f_SZ_W 0
+int mrpquad_ekf_bias_jacobian(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int mrpquad_ekf_bias_jacobian_checkout(void);
+void mrpquad_ekf_bias_jacobian_release(int mem);
+void mrpquad_ekf_bias_jacobian_incref(void);
+void mrpquad_ekf_bias_jacobian_decref(void);
+casadi_int mrpquad_ekf_bias_jacobian_n_in(void);
+casadi_int mrpquad_ekf_bias_jacobian_n_out(void);
+casadi_real mrpquad_ekf_bias_jacobian_default_in(casadi_int i);
+const char* mrpquad_ekf_bias_jacobian_name_in(casadi_int i);
+const char* mrpquad_ekf_bias_jacobian_name_out(casadi_int i);
+const casadi_int* mrpquad_ekf_bias_jacobian_sparsity_in(casadi_int i);
+const casadi_int* mrpquad_ekf_bias_jacobian_sparsity_out(casadi_int i);
+int mrpquad_ekf_bias_jacobian_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int mrpquad_ekf_bias_jacobian_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define mrpquad_ekf_bias_jacobian_SZ_ARG 4
+#define mrpquad_ekf_bias_jacobian_SZ_RES 1
+#define mrpquad_ekf_bias_jacobian_SZ_IW 0
+#define mrpquad_ekf_bias_jacobian_SZ_W 0
 void mrpquad_ekf_casadi_version(int* major, int* minor, int* patch);
 int mrpquad_ekf_casadi_int_size(void);
 int mrpquad_ekf_casadi_real_size(void);

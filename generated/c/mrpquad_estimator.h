@@ -53,6 +53,24 @@ int mrpquad_ekf_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_i
 #define mrpquad_ekf_step_SZ_RES 7
 #define mrpquad_ekf_step_SZ_IW 0
 #define mrpquad_ekf_step_SZ_W 0
+int mrpquad_ekf_bias_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int mrpquad_ekf_bias_step_checkout(void);
+void mrpquad_ekf_bias_step_release(int mem);
+void mrpquad_ekf_bias_step_incref(void);
+void mrpquad_ekf_bias_step_decref(void);
+casadi_int mrpquad_ekf_bias_step_n_in(void);
+casadi_int mrpquad_ekf_bias_step_n_out(void);
+casadi_real mrpquad_ekf_bias_step_default_in(casadi_int i);
+const char* mrpquad_ekf_bias_step_name_in(casadi_int i);
+const char* mrpquad_ekf_bias_step_name_out(casadi_int i);
+const casadi_int* mrpquad_ekf_bias_step_sparsity_in(casadi_int i);
+const casadi_int* mrpquad_ekf_bias_step_sparsity_out(casadi_int i);
+int mrpquad_ekf_bias_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int mrpquad_ekf_bias_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define mrpquad_ekf_bias_step_SZ_ARG 8
+#define mrpquad_ekf_bias_step_SZ_RES 7
+#define mrpquad_ekf_bias_step_SZ_IW 0
+#define mrpquad_ekf_bias_step_SZ_W 0
 int mrpquad_estimator_sample(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int mrpquad_estimator_sample_checkout(void);
 void mrpquad_estimator_sample_release(int mem);
@@ -71,6 +89,24 @@ int mrpquad_estimator_sample_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, 
 #define mrpquad_estimator_sample_SZ_RES 10
 #define mrpquad_estimator_sample_SZ_IW 0
 #define mrpquad_estimator_sample_SZ_W 401
+int mrpquad_estimator_bias_sample(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int mrpquad_estimator_bias_sample_checkout(void);
+void mrpquad_estimator_bias_sample_release(int mem);
+void mrpquad_estimator_bias_sample_incref(void);
+void mrpquad_estimator_bias_sample_decref(void);
+casadi_int mrpquad_estimator_bias_sample_n_in(void);
+casadi_int mrpquad_estimator_bias_sample_n_out(void);
+casadi_real mrpquad_estimator_bias_sample_default_in(casadi_int i);
+const char* mrpquad_estimator_bias_sample_name_in(casadi_int i);
+const char* mrpquad_estimator_bias_sample_name_out(casadi_int i);
+const casadi_int* mrpquad_estimator_bias_sample_sparsity_in(casadi_int i);
+const casadi_int* mrpquad_estimator_bias_sample_sparsity_out(casadi_int i);
+int mrpquad_estimator_bias_sample_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int mrpquad_estimator_bias_sample_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define mrpquad_estimator_bias_sample_SZ_ARG 18
+#define mrpquad_estimator_bias_sample_SZ_RES 10
+#define mrpquad_estimator_bias_sample_SZ_IW 0
+#define mrpquad_estimator_bias_sample_SZ_W 652
 void mrpquad_estimator_casadi_version(int* major, int* minor, int* patch);
 int mrpquad_estimator_casadi_int_size(void);
 int mrpquad_estimator_casadi_real_size(void);

@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_INSTANTIATION_TOKEN "{8306afda-0b1e-5c42-a43f-9e99b019b4b7}"
+#define MODEL_INSTANTIATION_TOKEN "{7c58a908-e5f2-51e2-a75f-086a66f917a0}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX Quadrotor_fmi3_

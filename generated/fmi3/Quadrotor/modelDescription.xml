@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Quadrotor"
-  instantiationToken="{8306afda-0b1e-5c42-a43f-9e99b019b4b7}"
+  instantiationToken="{7c58a908-e5f2-51e2-a75f-086a66f917a0}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat">

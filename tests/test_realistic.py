@@ -1,0 +1,312 @@
+"""The realistic vehicle of issue 11: motor lag, drag and model error (model/plant.py),
+and the limits-aware variant that flies it (model/variant.py, model/controller.py).
+
+Each claim against an independent reference:
+
+* the defaults against the record of the FMUs from before the realistic vehicle
+  (``tests/data/ideal_vehicle.npz``, made by ``scripts/ideal_reference.py`` on main
+  5569409 and c192f0d, the same bits): every plant state of every step, bit for bit;
+* the motor lag against the closed-form first-order response ``F_c + (F_0 - F_c)
+  exp(-t/tau)`` and the vertical velocity and height it produces (integrals of
+  it in closed form), in Co-Simulation and in Model Exchange (CVode);
+* the drag against the closed-form solution of the linear velocity ODE (matrix
+  exponential, SciPy) and its terminal velocity;
+* the mass error against the force observer's closed-form steady estimate: at
+  hover ``d_hat = -mass_error m g e3`` (the observer takes the missing weight for
+  a disturbance), along the figure-8 ``d_hat = d - mass_error m (a + g e3)``;
+* the variant's targets (issue 11) from the paper's start with the motors idle.
+"""
+from __future__ import annotations
+
+import importlib.util
+import math
+
+import numpy as np
+import pytest
+from scipy.linalg import expm
+from scipy.spatial.transform import Rotation
+
+from mrpquad.codegen import PACKAGE_ROOT
+from mrpquad.model import params
+from mrpquad.sim import flight, metrics, scenarios
+
+DEFAULTS = params.defaults()
+G = DEFAULTS["g"]
+M = DEFAULTS["m"]
+RIGID = ["p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3",
+         "omega_1", "omega_2", "omega_3"]
+F_ACT = ["F_act_1", "F_act_2", "F_act_3", "F_act_4"]
+MOTORS = ["F_1", "F_2", "F_3", "F_4"]
+H = 1e-3
+#: the realistic vehicle of the SO(3) target (issue 11)
+VEHICLE = {"tau_motor": 0.05, "mass_error": 0.1, "inertia_error": -0.1, "drag_xy": 0.1,
+           "drag_z": 0.05}
+V1 = {"controller_variant": 1, "use_motor_limits": 1, "attitude_source": 0}
+
+
+def cols(log, names) -> np.ndarray:
+    return np.column_stack([log.column(n) for n in names])
+
+
+def _reference_script():
+    spec = importlib.util.spec_from_file_location(
+        "ideal_reference", PACKAGE_ROOT / "scripts" / "ideal_reference.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+# ============================================================ defaults: the ideal vehicle
+def test_defaults_fly_the_ideal_vehicle_bit_for_bit(plant_fmu, quadrotor_fmu, record_property):
+    """The FMUs of the checkout fly the recorded runs of the FMUs from before the
+    realistic vehicle (the plant in CS and ME, the paper's flight with either law)
+    to the last bit: the new states and terms are exactly inert at their defaults."""
+    ref = np.load(PACKAGE_ROOT / "tests" / "data" / "ideal_vehicle.npz")
+    script = _reference_script()
+    runs = {"plant_cs": lambda: script.run_plant_cs(plant_fmu.path),
+            "variant0": lambda: script.run_quadrotor(quadrotor_fmu.path, 0),
+            "variant1": lambda: script.run_quadrotor(quadrotor_fmu.path, 1)}
+    for name, run in runs.items():
+        states = run()
+        rows = ref[f"{name}_rows"]
+        worst = float(np.abs(states[::script.SUBSAMPLE] - rows).max())
+        record_property(f"{name} max difference at the stored rows", worst)
+        assert worst == 0.0, name
+        assert script.digest(states) == str(ref[f"{name}_sha256"]), name
+    points, der = script.run_plant_me(plant_fmu.path)
+    assert np.array_equal(points, ref["plant_me_points"])
+    assert np.array_equal(der, ref["plant_me_der"])
+    print(f"\nthe defaults reproduce the record of main {ref['meta_commit']} bit for bit: "
+          f"{len(runs)} runs of every state at every step, {len(der)} ME derivatives")
+
+
+# ============================================================ motor lag
+def _lag_closed_form(t, F_c, F_0, tau, m_t):
+    """Thrust of each motor, vertical velocity and height change of a level vehicle
+    at rest under four equal commands ``F_c`` from the thrust ``F_0``: ``F = F_c +
+    (F_0 - F_c) e^(-t/tau)``, ``v_z = 4/m_t (F_c t + (F_0 - F_c) tau (1 - e^(-t/tau)))
+    - g t`` and its integral."""
+    e = np.exp(-t / tau)
+    F = F_c + (F_0 - F_c) * e
+    v = 4 / m_t * (F_c * t + (F_0 - F_c) * tau * (1 - e)) - G * t
+    z = 4 / m_t * (F_c * t**2 / 2 + (F_0 - F_c) * tau * (t - tau * (1 - e))) - G * t**2 / 2
+    return F, v, z
+
+
+@pytest.mark.parametrize("tau, F_0, F_c, mass_error", [(0.05, 0.0, 1.5, 0.0),
+                                                        (0.02, 3.5, 0.8, 0.1),
+                                                        (0.08, 0.0, 9.0, -0.2)],
+                         ids=["from idle", "from a thrust, heavier", "command beyond the limit"])
+def test_motor_lag_is_the_first_order_response_cs(plant_fmu, tau, F_0, F_c, mass_error,
+                                                  record_property):
+    """Co-Simulation, 0.5 s at 1 ms: ``F_act`` is the closed-form first-order
+    response to the command (limited: 9 N is held at r m g / 4), and ``v_z`` and
+    ``p_z`` the closed-form integrals of the thrust it gives (true mass); the
+    attitude does not move (equal thrusts)."""
+    F_max = DEFAULTS["r"] * M * G / 4
+    n = 500
+    run = plant_fmu.open("CS", tau_motor=tau, mass_error=mass_error, p_z=10.0,
+                         **dict(zip(F_ACT, [F_0] * 4)), **dict(zip(MOTORS, [F_c] * 4)))
+    try:
+        X = [run.get(RIGID + F_ACT)]
+        for _ in range(n):
+            run.step(H)
+            X.append(run.get(RIGID + F_ACT))
+    finally:
+        run.close()
+    X = np.array(X)
+    t = np.arange(n + 1) * H
+    F, v, z = _lag_closed_form(t, min(F_c, F_max), F_0, tau, M * (1 + mass_error))
+    errs = {"F_act": np.abs(X[:, 12:16] - F[:, None]).max(), "v_z": np.abs(X[:, 5] - v).max(),
+            "p_z": np.abs(X[:, 2] - 10.0 - z).max()}
+    for k, e in errs.items():
+        record_property(k, float(e))
+    # exact motor solution (rounding); the rigid body by RK4 under the exact thrust,
+    # i.e. Simpson's rule on e^(-t/tau) for v_z: at most h^5 / (2880 tau^4) 4 |F_c -
+    # F_0| / m_t per step (the fourth derivative of the thrust), n steps
+    bound = n * H**5 / (2880 * tau**4) * 4 * abs(min(F_c, F_max) - F_0) / (M * (1 + mass_error))
+    record_property("v_z error bound (Simpson)", bound)
+    assert errs["F_act"] < 1e-13
+    assert errs["v_z"] < bound + 1e-12 and errs["p_z"] < n * H * bound + 1e-12
+    assert np.all(X[:, 6:12] == 0.0) and np.all(X[:, 0:2] == 0.0)
+
+
+def test_motor_lag_is_the_first_order_response_me(plant_fmu, record_property):
+    """Model Exchange under CVode (rtol 1e-10): der(F_act) = (F - F_act) / tau, and the
+    same closed forms."""
+    from fmpy import simulate_fmu
+    tau, F_0, F_c = 0.04, 0.5, 1.6
+    res = simulate_fmu(str(plant_fmu.path), fmi_type="ModelExchange", solver="CVode",
+                       relative_tolerance=1e-10, stop_time=0.4, output_interval=0.01,
+                       start_values={"tau_motor": tau, "p_z": 10.0,
+                                     **dict(zip(F_ACT, [F_0] * 4)),
+                                     **dict(zip(MOTORS, [F_c] * 4))},
+                       output=["F_act_1", "F_act_4", "v_z", "p_z"])
+    F, v, z = _lag_closed_form(res["time"], F_c, F_0, tau, M)
+    errs = {"F_act": max(np.abs(res["F_act_1"] - F).max(), np.abs(res["F_act_4"] - F).max()),
+            "v_z": np.abs(res["v_z"] - v).max(), "p_z": np.abs(res["p_z"] - 10.0 - z).max()}
+    for k, e in errs.items():
+        record_property(f"ME {k}", float(e))
+    assert errs["F_act"] < 1e-7 and errs["v_z"] < 1e-7 and errs["p_z"] < 1e-7
+
+
+def test_without_lag_the_thrust_is_the_command(plant_fmu):
+    """``tau_motor = 0``: in Co-Simulation ``F_act`` is the limited command held over
+    the step just taken, and the velocity gains exactly what that thrust gives from
+    the first instant (the motors' start values act on nothing); in Model Exchange
+    ``der(F_act) = 0`` and ``der(v_z)`` is that of the command."""
+    F_c = [1.0, 2.0, 6.0, -1.0]            # beyond both limits: held at [0, r m g / 4]
+    F_max = DEFAULTS["r"] * M * G / 4
+    F_lim = np.clip(F_c, 0, F_max)
+    run = plant_fmu.open("CS", p_z=10.0, **dict(zip(F_ACT, [3.0] * 4)),
+                         **dict(zip(MOTORS, F_c)))
+    try:
+        assert run.get(F_ACT) == [3.0] * 4   # the start values, as set
+        run.step(H)
+        assert run.get(F_ACT) == list(F_lim)
+    finally:
+        run.close()
+    me = plant_fmu.open("ME", p_z=10.0, **dict(zip(F_ACT, [3.0] * 4)),
+                        **dict(zip(MOTORS, F_c)))
+    try:
+        der = dict(zip(plant_fmu.derivatives, me.get(plant_fmu.derivatives)))
+    finally:
+        me.close()
+    assert [der[f"der({n})"] for n in F_ACT] == [0.0] * 4
+    assert der["der(v_z)"] == pytest.approx(F_lim.sum() / M - G, rel=1e-14)
+
+
+# ============================================================ drag
+def test_drag_against_the_closed_form_velocity_and_terminal_velocity(plant_fmu,
+                                                                     record_property):
+    """A tilted vehicle, not rotating, under equal thrusts (no torque) in drag: the
+    velocity obeys ``m_t v' = -m_t g e3 + f b + D(v)`` with ``D(v) = -R^T C R v``, a
+    linear ODE, ``v(t) = v_inf + expm(-A t) (v_0 - v_inf)``, ``A = R^T C R / m_t``;
+    after 20 s it is at the terminal velocity ``v_inf = A^-1 (f b / m_t - g e3)``.
+    R, b from SciPy's rotation."""
+    sigma = np.array([0.15, -0.1, 0.05])
+    drag_xy, drag_z, F_each, mass_error = 0.6, 1.2, 1.3, 0.1
+    v0 = np.array([2.0, -1.0, 0.5])
+    run = plant_fmu.open("CS", drag_xy=drag_xy, drag_z=drag_z, mass_error=mass_error,
+                         p_z=10.0, **dict(zip(["sigma_1", "sigma_2", "sigma_3"], sigma)),
+                         **dict(zip(["v_x", "v_y", "v_z"], v0)),
+                         **dict(zip(MOTORS, [F_each] * 4)))
+    n = 20000
+    try:
+        V = [run.get(["v_x", "v_y", "v_z"])]
+        for _ in range(n):
+            run.step(H)
+            V.append(run.get(["v_x", "v_y", "v_z"]))
+        att = run.get(RIGID[6:12])
+    finally:
+        run.close()
+    V = np.array(V)
+    m_t = M * (1 + mass_error)
+    rot = Rotation.from_mrp(sigma)                 # body to inertial
+    R = rot.as_matrix().T                          # inertial to body
+    A = R.T @ np.diag([drag_xy, drag_xy, drag_z]) @ R / m_t
+    b = rot.apply([0.0, 0.0, 1.0])                 # the thrust axis in I
+    v_inf = np.linalg.solve(A, 4 * F_each * b / m_t - np.array([0.0, 0.0, G]))
+    err = max(np.abs(V[k] - (v_inf + expm(-A * k * H) @ (v0 - v_inf))).max()
+              for k in range(0, n + 1, 500))
+    record_property("drag velocity vs closed form", float(err))
+    record_property("terminal velocity", list(v_inf))
+    assert err < 1e-10
+    assert np.abs(V[-1] - v_inf).max() < 1e-3 * np.linalg.norm(v_inf)
+    # the drag of each body axis: the terminal speed along the thrust axis is the
+    # excess thrust over drag_z, across it the weight's share over drag_xy
+    v_b = R @ v_inf
+    assert v_b[2] == pytest.approx((4 * F_each - m_t * G * (R @ [0, 0, 1])[2]) / drag_z,
+                                   rel=1e-12)
+    assert np.all(np.array(att) == np.r_[sigma, 0, 0, 0])  # no torque: the attitude stays
+
+
+# ============================================================ model error
+def _hover(duration=6.0, **values):
+    sc = scenarios.Scenario(
+        name="hover-model-error", description="level at the setpoint, no wind",
+        params={"use_recovery": 1, "attitude_source": 0, **values},
+        start={"p_x": 0.0, "p_y": 0.0, "p_z": 10.0}, reference="hover",
+        reference_args={"x": 0.0, "y": 0.0, "z": 10.0}, disturbance="none",
+        duration=duration, transient=duration)
+    return flight.fly(sc, with_estimator=False)
+
+
+@pytest.mark.parametrize("variant", [0, 1])
+@pytest.mark.parametrize("mass_error", [-0.2, 0.1, 0.2])
+def test_mass_error_is_the_force_observers_estimate_at_hover(variant, mass_error,
+                                                             record_property):
+    """At hover the thrust carries the true weight ``m (1 + e) g``; the observer,
+    which believes ``m``, explains the missing ``e m g`` as a downward disturbance:
+    ``d_hat -> -e m g e3`` (Eq 23-28 at rest).  Fed forward by the outer loop
+    (Eq 38), it holds the setpoint with no steady error, whichever law."""
+    log = _hover(controller_variant=variant, mass_error=mass_error)
+    d_hat = cols(log, ["d_hat_x", "d_hat_y", "d_hat_z"])
+    p = cols(log, ["p_x", "p_y", "p_z"])
+    want = -mass_error * M * G
+    record_property("d_hat_z at the end", float(d_hat[-1, 2]))
+    assert d_hat[-1, 2] == pytest.approx(want, rel=1e-4)
+    assert np.abs(d_hat[-1, :2]).max() < 1e-9
+    assert np.abs(p[-1] - [0, 0, 10]).max() < 1e-4
+    # the transient: the vehicle sinks (rises) until the estimate has caught up
+    assert (p[:, 2].min() < 10 - 1e-3) if mass_error > 0 else (p[:, 2].max() > 10 + 1e-3)
+
+
+def test_mass_error_along_the_figure8_is_the_observed_acceleration():
+    """Flying the figure-8 in the paper's wind with the vehicle 10 % heavier:
+    the estimate is ``d - e m (a + g e3)`` (the wind and the share of the inertial
+    force that the believed mass misses), RMS within 2 % of ``e m g`` after 10 s."""
+    e = 0.1
+    log = flight.fly(scenarios.get("limited"), duration=20.0, with_estimator=False,
+                     overrides={"attitude_source": 0, "mass_error": e})
+    keep = log.column("t") >= 10.0
+    d_hat = cols(log, ["d_hat_x", "d_hat_y", "d_hat_z"])[keep]
+    d = cols(log, ["d_x", "d_y", "d_z"])[keep]
+    # the acceleration from the logged velocity (central differences, 1 ms)
+    v = cols(log, ["v_x", "v_y", "v_z"])
+    a = np.gradient(v, log.column("t"), axis=0)[keep]
+    want = d - e * M * (a + [0, 0, G])
+    err = metrics.rms(d_hat - want)
+    assert err < 0.02 * e * M * G, err
+    # without the model-error term the estimate would be off by e m g
+    assert metrics.rms(d_hat - d) > 0.9 * e * M * G
+
+
+# ============================================================ the variant's targets
+def _paper_start(tau, duration, **over):
+    """The paper's start and flight, true attitude, motors limited and idle at
+    t = 0, flown by the variant."""
+    return flight.fly(scenarios.get("limited"), duration=duration, with_estimator=False,
+                      overrides={**V1, "tau_motor": tau, **over})
+
+
+#: issue 11's table: motor time constant -> (height lost, upright time) bounds; tau = 0
+#: is today's 0.335 m, which must not get worse (0.3349 m measured, to 1e-4 m)
+RECOVERY_TARGETS = {0.0: (0.3349, 0.25), 0.03: (0.40, 0.30), 0.05: (0.50, 0.35)}
+
+
+@pytest.mark.parametrize("tau", list(RECOVERY_TARGETS))
+def test_recovery_targets_with_motor_lag(tau, record_property):
+    """Height lost and the time to upright (tilt < 5 deg, rate < 1 rad/s) from the
+    paper's start with the motors idle: the first 2.5 s (the recovery is over by
+    0.3 s)."""
+    log = _paper_start(tau, 2.5)
+    m = metrics.compute(log)
+    lost_max, up_max = RECOVERY_TARGETS[tau]
+    print(f"\ntau_motor {tau * 1e3:.0f} ms: height lost {m['height_lost']:.4f} m, upright at "
+          f"{m['time_upright']:.3f} s")
+    record_property("height_lost", m["height_lost"])
+    record_property("time_upright", m["time_upright"])
+    assert log.stopped is None
+    assert np.all(cols(log, F_ACT)[0] == 0.0)   # idle at t = 0
+    assert m["height_lost"] <= lost_max + 5e-5
+    assert m["time_upright"] <= up_max
+
+
+def test_tracking_targets_with_motor_lag(record_property):
+    """Tracking RMS after 10 s of the figure-8 in wind, at most 1 cm for each motor
+    time constant of the table (20 s flights)."""
+    for tau in RECOVERY_TARGETS:
+        m = metrics.compute(_paper_start(tau, 20.0))
+        record_property(f"tracking_rms tau={tau}", m["tracking_rms"])
+        assert m["tracking_rms"] <= 0.01, tau

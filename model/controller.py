@@ -52,14 +52,19 @@ ESTIMATE = Layout(
 
 #: Outputs ``out`` of :func:`step` (FMU names; README, "The FMUs").
 OUTPUTS = Layout(
-    scalar("f_B", "N", "applied total thrust along body z (Eq 10, after limits)"),
-    vector("tau", "123", "N.m", "applied control torque in the body frame (after limits)"),
+    scalar("f_B", "N", "applied total thrust along body z (Eq 10, after limits): the "
+           "command; with motor lag the motors reach it only after tau_motor"),
+    vector("tau", "123", "N.m", "applied control torque in the body frame (after limits): "
+           "the command; with motor lag see tau_act"),
     vector("d_hat", "xyz", "N", "estimated force disturbance in the inertial frame (Eq 28)"),
     vector("tau_d_hat", "123", "N.m", "estimated torque disturbance in the body frame "
            "(Eq 32)"),
     vector("sigma_c", "123", "1", "commanded attitude used in this step (Eq 51)"),
     scalar("phi", "deg", "tilt of the body z axis from the inertial z axis (Eq 65)"),
     scalar("recovery", "1", "1 while the up-down recovery of Section VI is active"),
+    vector("tau_act", "123", "N.m", "control torque the motors give from this point on by "
+           "the controller's motor model F_hat (tau itself without motor lag); what the "
+           "EKF's rate equation is driven with"),
     label="controller output")
 
 
@@ -258,6 +263,9 @@ def step(xc, x, est, ref, P: Symbols, h):
                               delta_omega_0=d_omega_0,
                               F_hat=plant.motor_thrust(xs.F_hat, F_cmd, h, P),
                               recovery_latch=active, initialised=1)
+    # the torque just after t_k: with lag the motors' (continuous) thrust, F_hat; without
+    # it the new command itself (the thrust jumps to it at t_k)
+    _, tau_act = plant.wrench(ca.if_else(plant.has_motor_lag(P), xs.F_hat, F_cmd), P)
     out = OUTPUTS.assemble(f_B=f_B_app, tau=tau_app, d_hat=d_hat, tau_d_hat=tau_d_hat,
-                           sigma_c=s_c, phi=phi, recovery=active)
+                           sigma_c=s_c, phi=phi, recovery=active, tau_act=tau_act)
     return F_cmd, xc_next, out

@@ -307,6 +307,10 @@ PARAMS: tuple[Param, ...] = (
           "1: the MRP-EKF estimates the gyro bias (state [sigma, omega, b]); 0: it does not "
           "(state [sigma, omega])",
           "estimator", "project choice (issue 11)", **_SWITCH),
+    Param("ekf_latency_compensation", 1, "1",
+          "1: the MRP-EKF fuses a late attitude solution at its own time and propagates "
+          "the estimate forward again (sim/latency.py); 0: as if it were current (naive)",
+          "estimator", "project choice (issue 11)", **_SWITCH),
     # The filter's prior on the bias: the gyro's specified bias, the same 0.02 rad/s as the
     # realistic scenario's gyro_bias (the designer takes it from the data sheet).
     Param("ekf_P0_bias_std", 0.02, "rad/s",

@@ -48,6 +48,7 @@ def _mrp() -> list[ca.Function]:
     sc = ca.SX.sym("sigma_c", 3)
     u = ca.SX.sym("u", 3)
     Pc = ca.SX.sym("P", 6, 6)
+    Pc9 = ca.SX.sym("P", 9, 9)
     return [
         _fn("mrp_R", {"sigma": s}, {"R": mrp.R(s)}),
         _fn("mrp_G", {"sigma": s}, {"G": mrp.G(s)}),
@@ -57,6 +58,9 @@ def _mrp() -> list[ca.Function]:
         _fn("mrp_shadow_jacobian", {"sigma": s}, {"S": mrp.shadow_jacobian(s)}),
         _fn("mrp_shadow_covariance", {"sigma": s, "P": Pc},
             {"P_s": mrp.shadow_covariance(s, Pc)}),
+        # the same for the EKF state with the gyro bias, [sigma, omega, b] (issue 11)
+        _fn("mrp_shadow_covariance_9", {"sigma": s, "P": Pc9},
+            {"P_s": mrp.shadow_covariance(s, Pc9)}),
         _fn("mrp_relative", {"sigma": s, "sigma_c": sc},
             {"sigma_e": mrp.relative(s, sc)}),
         _fn("mrp_from_thrust", {"u": u}, {"sigma_d": mrp.from_thrust_direction(u)}),

@@ -29,7 +29,7 @@ import numpy as np
 
 from mrpquad.model import params
 #: the filter state dimension (from the model)
-from mrpquad.model.ekf import NXA as NX
+from mrpquad.model.ekf import NXA as NX, NXB
 
 
 # --------------------------------------------------------------------------
@@ -67,27 +67,44 @@ def nees(x_hat, P, x_true) -> float:
 
 
 def default_P0(values: Mapping[str, float] | None = None) -> np.ndarray:
-    """``diag(ekf_P0_sigma_std^2 I3, ekf_P0_omega_std^2 I3)`` from the table."""
+    """``diag(ekf_P0_sigma_std^2 I3, ekf_P0_omega_std^2 I3)`` from the table, and
+    ``ekf_P0_bias_std^2 I3`` for the gyro bias when ``ekf_gyro_bias = 1``."""
     pv = params.vector(values)
     a = pv[params.INDEX["ekf_P0_sigma_std"]]
     b = pv[params.INDEX["ekf_P0_omega_std"]]
-    return np.diag([a * a] * 3 + [b * b] * 3)
+    diag = [a * a] * 3 + [b * b] * 3
+    if with_gyro_bias(values):
+        c = pv[params.INDEX["ekf_P0_bias_std"]]
+        diag += [c * c] * 3
+    return np.diag(diag)
+
+
+def with_gyro_bias(values: Mapping[str, float] | None = None) -> bool:
+    """Whether the filter estimates the gyro bias (``ekf_gyro_bias = 1``)."""
+    return params.resolved(values)["ekf_gyro_bias"] > 0.5
+
+
+def state_size(values: Mapping[str, float] | None = None) -> int:
+    """The filter state's size: 9 (``[sigma, omega, b]``) with the gyro bias, else 6."""
+    return NXB if with_gyro_bias(values) else NX
 
 
 class _Switch:
     """Eq 20-21 on numbers through the generated C (``mrp_switch``,
-    ``mrp_shadow_covariance``): ``(x, P)`` in the set with ``|sigma| <= 1``."""
+    ``mrp_shadow_covariance``, or ``mrp_shadow_covariance_9`` for the state with the
+    gyro bias): ``(x, P)`` in the set with ``|sigma| <= 1``."""
 
     def __init__(self, lib) -> None:
         self._switch = lib.function("mrp_switch")
-        self._cov = lib.function("mrp_shadow_covariance")
+        self._cov = {NX: lib.function("mrp_shadow_covariance"),
+                     NXB: lib.function("mrp_shadow_covariance_9")}
 
     def __call__(self, x, P):
         x = np.asarray(x, dtype=float)
         s = x[0:3]
         if s @ s > 1.0:
-            return (np.concatenate([self._switch(s), x[3:6]]),
-                    np.asarray(self._cov(s, P)))
+            return (np.concatenate([self._switch(s), x[3:]]),
+                    np.asarray(self._cov[len(x)](s, P)))
         return x, np.asarray(P, dtype=float)
 
 
@@ -95,7 +112,9 @@ class _Switch:
 # the filter object
 # --------------------------------------------------------------------------
 class MrpEkf:
-    """MRP-EKF with state ``x = [sigma, omega]`` and covariance ``P``.
+    """MRP-EKF with state ``x = [sigma, omega]`` and covariance ``P``; with
+    ``ekf_gyro_bias = 1`` the state is ``[sigma, omega, b]`` (the gyro measures
+    ``omega + b``; the generated ``ekf_bias_step``).
 
     ``values``: parameter overrides (or a full table of values), checked by
     :func:`model.params.vector`.  After :meth:`step` the diagnostics of the
@@ -107,21 +126,24 @@ class MrpEkf:
         from mrpquad.codegen.clib import CLibrary
         self.values = dict(values or {})
         self.p = np.array(params.vector(values), dtype=float)
+        #: the filter state's size, 6 or 9 (with the gyro bias)
+        self.nx = state_size(values)
         lib = lib or CLibrary()
-        self._step_c = lib.function("ekf_step", private=True)  # state lives in its buffers
+        self._step_c = lib.function("ekf_bias_step" if self.nx == NXB else "ekf_step",
+                                    private=True)  # the state lives in its buffers
         self._switch = _Switch(lib)
         self._P0 = default_P0(values)
         # the filter works in place on the generated function's buffers
         (self._bx, self._bP, self._btau, self._btaud, self._bz, self._bhave, bp,
          self._bTs) = self._step_c.inputs
         bp[:] = self.p
-        self.x = np.zeros(NX)
+        self.x = np.zeros(self.nx)
         self.P = self._P0.copy()
         self._clear_diagnostics()
 
     @property
     def x(self) -> np.ndarray:
-        """The estimate ``[sigma, omega]``."""
+        """The estimate ``[sigma, omega]`` (``[sigma, omega, b]`` with the bias)."""
         return self._bx.copy()
 
     @x.setter
@@ -130,8 +152,8 @@ class MrpEkf:
 
     @property
     def P(self) -> np.ndarray:
-        """The covariance (6 x 6)."""
-        return self._bP.reshape(NX, NX, order="F").copy()
+        """The covariance (6 x 6, or 9 x 9 with the bias)."""
+        return self._bP.reshape(self.nx, self.nx, order="F").copy()
 
     @P.setter
     def P(self, value) -> None:
@@ -143,12 +165,12 @@ class MrpEkf:
     # diagnostics of the last sample (read from the buffers on access)
     @property
     def x_prior(self) -> np.ndarray:
-        return self._diag[0].copy() if self._diag else np.full(NX, np.nan)
+        return self._diag[0].copy() if self._diag else np.full(self.nx, np.nan)
 
     @property
     def P_prior(self) -> np.ndarray:
-        return (self._diag[1].reshape(NX, NX, order="F").copy() if self._diag
-                else np.full((NX, NX), np.nan))
+        return (self._diag[1].reshape(self.nx, self.nx, order="F").copy() if self._diag
+                else np.full((self.nx, self.nx), np.nan))
 
     @property
     def residual(self) -> np.ndarray:
@@ -168,15 +190,17 @@ class MrpEkf:
         ``|sigma| > 1`` is switched to the shadow set first; a given ``P0`` is
         mapped with it (Eq 21), the default is taken in the switched set."""
         x0 = np.array(x0, dtype=float).reshape(-1)
-        if x0.shape != (NX,) or not np.all(np.isfinite(x0)):
-            raise ValueError(f"x0 must be 6 finite numbers [sigma, omega], got {x0}")
+        if self.nx == NXB and x0.shape == (NX,):
+            x0 = np.concatenate([x0, np.zeros(NXB - NX)])   # the bias at its prior mean
+        if x0.shape != (self.nx,) or not np.all(np.isfinite(x0)):
+            raise ValueError(f"x0 must be {self.nx} finite numbers, got {x0}")
         if P0 is None:
             x0, _ = self._switch(x0, self._P0)
             P0 = self._P0.copy()
         else:
             P0 = np.array(P0, dtype=float)
-            if P0.shape != (NX, NX) or not np.all(np.isfinite(P0)):
-                raise ValueError("P0 must be a finite 6 x 6 matrix")
+            if P0.shape != (self.nx, self.nx) or not np.all(np.isfinite(P0)):
+                raise ValueError(f"P0 must be a finite {self.nx} x {self.nx} matrix")
             x0, P0 = self._switch(x0, 0.5 * (P0 + P0.T))
         self.x, self.P = x0, P0
         self._clear_diagnostics()
@@ -185,7 +209,7 @@ class MrpEkf:
     @property
     def std(self) -> np.ndarray:
         """Square roots of the diagonal of ``P``."""
-        return np.sqrt(self._bP[::NX + 1])
+        return np.sqrt(self._bP[::self.nx + 1])
 
     def step(self, tau, tau_d, z, have_attitude, Ts) -> np.ndarray:
         """Propagate over ``Ts`` with the torque ``tau`` and the torque disturbance
@@ -218,7 +242,8 @@ class MrpEkf:
 
 class FusedEstimator:
     """Sensors and EKF of one sample in one call of generated C
-    (``mrpquad_estimator_sample``), in place on the master's buffers.
+    (``mrpquad_estimator_sample``, or ``mrpquad_estimator_bias_sample`` with
+    ``ekf_gyro_bias = 1``), in place on the master's buffers.
 
     It reads the true attitude and rate, the applied torque and the torque
     estimate from ``y`` (the FMU output port's values, at the given offsets)
@@ -236,14 +261,21 @@ class FusedEstimator:
         lib = lib or CLibrary()
         self.sensors = sensors
         self.p = np.array(params.vector(values), dtype=float)
-        f = lib.function("estimator_sample", private=True)
+        if sensors.delay:
+            raise ValueError(f"attitude_latency = {sensors.delay} steps: the fused estimator "
+                             "measures the current attitude (use sim.latency.DelayedEkf)")
+        self.nx = state_size(values)
+        f = lib.function("estimator_bias_sample" if self.nx == NXB else "estimator_sample",
+                         private=True)
         self._f = f
         (self.x, self.P_flat, _, _, _, _, self._noise, self._have, bp, self._Ts) = f.inputs
         self._Ts_set = None
         bp[:] = self.p
         for i, name in ((2, "tau"), (3, "tau_d"), (4, "sigma"), (5, "omega")):
             f.bind("in", i, y[offsets[name]:offsets[name] + 3])
-        f.bind("out", 0, est)
+        if self.nx == NX:
+            f.bind("out", 0, est)   # the estimate is the filter state
+        self._x_next = f.outputs[0]
         self.est = est
         self.P_next, self.z = f.outputs[1], f.outputs[2]
         self._P0 = default_P0(values).reshape(-1, order="F")
@@ -253,9 +285,10 @@ class FusedEstimator:
     def reset(self, k: int, sigma_true, omega_true) -> None:
         """Start from the measurement of sample ``k`` with the default ``P0``."""
         z, _ = self.sensors.measure(k, sigma_true, omega_true)
-        x0, _ = self._switch(z, self._P0.reshape(NX, NX, order="F"))
+        x0, _ = self._switch(np.concatenate([z, np.zeros(self.nx - NX)]),
+                             self._P0.reshape(self.nx, self.nx, order="F"))
         self.x[:] = x0
-        self.est[:] = x0
+        self.est[:] = x0[0:NX]
         self.P_flat[:] = self._P0
         self.z[:] = z
 
@@ -266,5 +299,9 @@ class FusedEstimator:
         if Ts != self._Ts_set:   # a Python float: cheaper to compare than the buffer
             self._Ts[0] = self._Ts_set = Ts
         self._f.run()
-        self.x[:] = self.est
+        if self.nx == NX:
+            self.x[:] = self.est
+        else:
+            self.x[:] = self._x_next
+            self.est[:] = self._x_next[0:NX]
         self.P_flat[:] = self.P_next

@@ -230,9 +230,13 @@ class Estimator:
         return np.full(6, np.nan)
 
 
+#: the estimate inputs sigma_hat, omega_hat: the first entries of the filter's state
+_NE = len(closed_loop.ESTIMATE)
 _I_SIG = OUTPUT_NAMES.index("sigma_1")   # sigma_1..3, omega_1..3 are adjacent
 _I_OM = OUTPUT_NAMES.index("omega_1")
-_I_TAU = OUTPUT_NAMES.index("tau_1")
+#: the EKF's rate equation is driven with the torque the motors give: the command
+#: itself without motor lag, the controller's motor model with it (tau_act)
+_I_TAU = OUTPUT_NAMES.index("tau_act_1")
 _I_TDH = OUTPUT_NAMES.index("tau_d_hat_1")
 
 
@@ -260,7 +264,8 @@ class FusedEkf(Estimator):
         self.f = FusedEstimator(sensors, y, {"sigma": _I_SIG, "omega": _I_OM, "tau": _I_TAU,
                                              "tau_d": _I_TDH}, est, values=values, lib=lib)
         self.z = self.f.z
-        self._var = self.f.P_flat[::NX + 1]   # a view of the diagonal of column-major P
+        # a view of the diagonal of column-major P: attitude and rate (not the bias)
+        self._var = self.f.P_flat[::self.f.nx + 1][:_NE]
 
     def start(self) -> None:
         self.f.reset(0, self.y[_I_SIG:_I_SIG + 3], self.y[_I_OM:_I_OM + 3])
@@ -276,7 +281,10 @@ class FusedEkf(Estimator):
 
 class SeparateEkf(Estimator):
     """:class:`sim.sensors.Sensors` and :class:`sim.ekf.MrpEkf` as separate calls,
-    timed apart (the same results as :class:`FusedEkf`, bit for bit)."""
+    timed apart (the same results as :class:`FusedEkf`, bit for bit).  With a
+    latent attitude solution (``attitude_latency``) the filter is
+    :class:`sim.latency.DelayedEkf`, which fuses it at its own time, or with
+    ``ekf_latency_compensation = 0`` the plain filter, which takes it for current."""
 
     parts = ("sensors", "ekf")
 
@@ -284,7 +292,11 @@ class SeparateEkf(Estimator):
         from .ekf import MrpEkf
         super().__init__(y, est, clock)
         self.h, self.sensors = h, sensors
-        self.ekf = MrpEkf(values=values, lib=lib)
+        if sensors.delay and values["ekf_latency_compensation"] > 0.5:
+            from .latency import DelayedEkf
+            self.ekf = DelayedEkf(values=values, delay=sensors.delay, lib=lib)
+        else:
+            self.ekf = MrpEkf(values=values, lib=lib)
 
     def _measure(self, k: int) -> bool:
         z, have = self.sensors.measure(k, self.y[_I_SIG:_I_SIG + 3], self.y[_I_OM:_I_OM + 3])
@@ -294,18 +306,18 @@ class SeparateEkf(Estimator):
 
     def start(self) -> None:
         self._measure(0)
-        self.est[:] = self.ekf.reset(self.z)
+        self.est[:] = self.ekf.reset(self.z)[:_NE]   # sigma, omega (not the bias)
         self.clock.lap("ekf")
 
     def sample(self, k: int) -> None:
         have = self._measure(k)
         y = self.y
         self.est[:] = self.ekf.step(y[_I_TAU:_I_TAU + 3], y[_I_TDH:_I_TDH + 3], self.z, have,
-                                    self.h)
+                                    self.h)[:_NE]
         self.clock.lap("ekf")
 
     def variance(self) -> np.ndarray:
-        return self.ekf.std ** 2
+        return self.ekf.std[:_NE] ** 2
 
 
 ESTIMATORS = {"none": TrueAttitude, "fused": FusedEkf, "separate": SeparateEkf}
@@ -381,7 +393,10 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         results, timed apart; ``"none"``: the true attitude as the estimate, no
         measurements (for ``attitude_source = 0``).  The older switches
         ``with_estimator=False`` (``"none"``) and ``fused_estimator=False``
-        (``"separate"``) say the same.
+        (``"separate"``) say the same.  With ``attitude_latency`` the fused C
+        cannot serve (it measures the current attitude): ``"fused"`` flies
+        ``"separate"`` then, whose filter fuses the late solution at its own time
+        (:class:`sim.latency.DelayedEkf`).
     log_every : int, optional
         Log every ``log_every``-th step (and the last); the flight itself steps
         every ``h``.  Default :func:`default_log_every`: every step up to
@@ -421,11 +436,6 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         raise UnstableRate(unstable_rate_message(broken, rate))
     h = 1.0 / rate
     log = _Recorder.new_log(scenario, values, n, h, int(log_every))
-    cls = ESTIMATORS[estimator]
-    fast = fast and estimator in ("none", "fused")
-    clock = Clock(("setup", "fmu") + cls.parts + ("logging",) + (("fast_loop",) if fast else ()))
-    label = progress if isinstance(progress, str) else f"flying {scenario.name}"
-    bar = Progress(n, label, unit="steps", enabled=bool(progress))
     sensors = None
     lib = None
     if estimator != "none":
@@ -434,6 +444,13 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         from .sensors import Sensors
         lib = CLibrary.shared()   # loaded and checked once per process
         sensors = Sensors(n_steps=n + 1, rate=rate, seed=int(seed), values=values, lib=lib)
+        if sensors.delay and estimator == "fused":
+            estimator = "separate"   # the fused C measures the current attitude only
+    cls = ESTIMATORS[estimator]
+    fast = fast and estimator in ("none", "fused")
+    clock = Clock(("setup", "fmu") + cls.parts + ("logging",) + (("fast_loop",) if fast else ()))
+    label = progress if isinstance(progress, str) else f"flying {scenario.name}"
+    bar = Progress(n, label, unit="steps", enabled=bool(progress))
     sim, close_after = _instance(fmu_path or built_fmu("Quadrotor"), scenario.name,
                                  reuse_instance)
     try:

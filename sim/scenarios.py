@@ -69,6 +69,16 @@ SCENARIOS: dict[str, Scenario] = {s.name: s for s in (
                        "allocation, flip-and-brake recovery, retuned attitude gains; "
                        "controller_variant = 1); MRP-EKF in the loop",
                        use_motor_limits=1, controller_variant=1),
+    _PAPER.with_params("realistic",
+                       "the paper's flight on a realistic vehicle (issue 11), flown by the "
+                       "limits-aware variant with the MRP-EKF: motors limited with a 40 ms "
+                       "lag, idle at the start; drag 0.1 / 0.05 N s/m; 10 % heavier and 10 % "
+                       "less inertia than the controller and the EKF believe; a gyro bias "
+                       "of 0.02 rad/s (standard deviation, drawn from the seed) that the EKF "
+                       "estimates; the attitude solution 10 ms late",
+                       use_motor_limits=1, controller_variant=1, tau_motor=0.04,
+                       drag_xy=0.1, drag_z=0.05, mass_error=0.1, inertia_error=-0.1,
+                       gyro_bias=0.02, attitude_latency=0.01, ekf_gyro_bias=1),
     Scenario(
         name="hover-upside-down",
         description="exactly inverted at rest (half turn about x), hover at [0, 0, 10] m, "

@@ -5,8 +5,10 @@ from accelerometer and magnetometer, e.g. TRIAD/QUEST or the MRP algorithm of
 its ref [5]) and a gyro.  Modelled here (levels and rates from the parameter
 table, group "estimator"):
 
-* gyro, every communication step: ``omega_meas = omega_true + n``,
-  ``n ~ N(0, sensor_gyro_std^2 I)``;
+* gyro, every communication step: ``omega_meas = omega_true + b + n``,
+  ``n ~ N(0, sensor_gyro_std^2 I)``, with the flight's constant bias ``b ~ N(0,
+  gyro_bias^2 I)`` (issue 11; drawn once per flight from the first child of the
+  seed's ``SeedSequence``, so the noise rows are the same with and without a bias);
 * attitude solution, every ``round(rate / sensor_attitude_rate)`` steps
   (step 0 included): the generated C function ``sensor_attitude``
   (:mod:`model.estimator`), i.e. the true attitude followed by a small body-axis
@@ -14,7 +16,12 @@ table, group "estimator"):
   with ``|sigma| <= 1`` or, on a random share ``sensor_shadow_probability`` of
   the samples and only when ``|sigma| > sensor_shadow_threshold``, in the shadow
   set (a solver does not know which set the estimator is in, and near 180 deg
-  either may come out).  Between attitude samples ``sigma_meas`` is NaN.
+  either may come out).  Between attitude samples ``sigma_meas`` is NaN.  With
+  ``attitude_latency`` the solution that arrives at step k is that of the
+  attitude ``delay = round(attitude_latency * rate)`` steps earlier (issue 11): the
+  solutions still arrive every ``every`` steps, each describing step ``k - delay``;
+  none arrives before the first one of a time after the start (``k - delay >= 1``),
+  and the estimator is started from a solution of the start attitude at step 0.
 
 Position and velocity are taken as measured perfectly, as in the paper
 (Section III: camera or GPS sense them; the EKF is for the attitude only), so
@@ -64,6 +71,14 @@ class Sensors:
         self.shadow_probability = v["sensor_shadow_probability"]
         #: the attitude solution arrives every ``every`` steps
         self.every = max(1, int(round(self.rate / self.attitude_rate)))
+        #: the flight's constant gyro bias, rad/s: its own stream (the first child of
+        #: the seed's SeedSequence), so that the noise rows do not depend on it
+        bias_rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(0,)))
+        self.bias = v["gyro_bias"] * bias_rng.standard_normal(3)
+        #: the attitude solution arriving at step k is that of step k - delay
+        self.delay = int(round(v["attitude_latency"] * self.rate))
+        # the true attitude of the last delay + 1 steps (measure() is called in order)
+        self._history = np.zeros((self.delay + 1, 3))
         prob = self.shadow_probability
         # the shadow choice compares a standard normal with the normal quantile of
         # the probability (0 and 1 exactly: never, always)
@@ -79,7 +94,11 @@ class Sensors:
 
     def have_attitude(self, k: int) -> bool:
         """Whether an attitude solution is due at step ``k``."""
-        return k % self.every == 0
+        return k % self.every == 0 and (k == 0 or k > self.delay)
+
+    def attitude_time(self, k: int) -> int:
+        """The step whose attitude the solution arriving at step ``k`` describes."""
+        return max(k - self.delay, 0)
 
     def noise(self, k: int) -> np.ndarray:
         """Row ``k`` of the noise, laid out as the model's noise row
@@ -112,7 +131,7 @@ class Sensors:
             draws = self._rng.standard_normal((min(BLOCK, self.n_steps - start), 7))
         # the stream's order (gyro, attitude, shadow choice) into the model's layout
         block = np.empty((len(draws), len(NOISE)))
-        block[:, _GYRO] = draws[:, 0:3] * self.gyro_std
+        block[:, _GYRO] = draws[:, 0:3] * self.gyro_std + self.bias   # noise and bias
         block[:, _ATT] = draws[:, 3:6] * self.attitude_std
         block[:, _SHADOW] = draws[:, 6:7] < self._shadow_q
         self._block_start, self._block = start, block
@@ -126,11 +145,16 @@ class Sensors:
 
     def measure(self, k: int, sigma_true, omega_true) -> tuple[np.ndarray, bool]:
         """``(z, have_attitude)`` of step ``k``: ``z = [sigma_meas, omega_meas]``,
-        ``sigma_meas`` NaN when no attitude solution is due at step ``k``."""
+        ``sigma_meas`` NaN when no attitude solution arrives at step ``k``; with a
+        latency it is the solution of step :meth:`attitude_time` ``(k)``, so the
+        steps must be measured in order (the true attitudes are kept for that)."""
         if not 0 <= k < self.n_steps:
             raise IndexError(f"step k = {k} outside 0 .. {self.n_steps - 1}")
         z = np.empty(6)
         z[3:6] = np.asarray(omega_true, float) + self.noise(k)[_GYRO]
         have = self.have_attitude(k)
+        if self.delay:
+            self._history[k % (self.delay + 1)] = sigma_true
+            sigma_true = self._history[self.attitude_time(k) % (self.delay + 1)]
         z[0:3] = self.attitude(k, sigma_true) if have else np.nan
         return z, have

@@ -123,7 +123,7 @@ def test_layout_and_start_state():
     assert controller.OUTPUTS.names == (
         "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z",
         "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3",
-        "phi", "recovery")
+        "phi", "recovery", "tau_act_1", "tau_act_2", "tau_act_3")
     f = fns()["step"]
     assert (f.size1_out(0), f.size1_out(1), f.size1_out(2)) == (4, len(XC), len(controller.OUTPUTS))
     for name in ("L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r",

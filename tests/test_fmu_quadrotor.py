@@ -41,7 +41,8 @@ DISTURBANCE_IN = ["d_x", "d_y", "d_z", "tau_d_1", "tau_d_2", "tau_d_3"]
 INPUTS = REFERENCE_IN + ESTIMATE_IN + DISTURBANCE_IN
 CONTROL_OUT = (MOTORS + ["f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z",
                          "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3",
-                         "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery"])
+                         "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery",
+                         "tau_act_1", "tau_act_2", "tau_act_3"])
 OUTPUTS = STATES + CONTROL_OUT
 PLANT_PARAMS = ["m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits",
                 "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps"]

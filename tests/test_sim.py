@@ -66,7 +66,8 @@ def test_csv_columns_match_design(paper_run):
     states = [s.name for s in plant.STATES]
     outputs = ["F_1", "F_2", "F_3", "F_4", "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x",
                "d_hat_y", "d_hat_z", "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1",
-               "sigma_c_2", "sigma_c_3", "phi", "recovery"]
+               "sigma_c_2", "sigma_c_3", "phi", "recovery", "tau_act_1", "tau_act_2",
+               "tau_act_3"]
     inputs = ([f"p_d_{a}" for a in "xyz"] + [f"v_d_{a}" for a in "xyz"]
               + [f"a_d_{a}" for a in "xyz"] + [f"sigma_hat_{i}" for i in "123"]
               + [f"omega_hat_{i}" for i in "123"] + ["d_x", "d_y", "d_z", "tau_d_1",

@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_GUID "{fbd609d5-bbf1-51b2-8893-90b4ec092398}"
+#define MODEL_GUID "{08d629d4-e949-5104-a7e4-f073571d351d}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 0 /* Model Exchange: model_derivatives */
@@ -23,12 +23,12 @@
 /* sizes of the instance's arrays */
 #define MODEL_NX 16
 #define MODEL_NU 21
-#define MODEL_NP 56
-#define MODEL_NY 19
+#define MODEL_NP 57
+#define MODEL_NY 22
 #define MODEL_NZ 24
 #define MODEL_NHOLD 10
 /* entries of the tables by value reference (tables.h) */
-#define N_REAL_VARS 94
+#define N_REAL_VARS 97
 #define N_INT_VARS 6
 /* communication step assumed for outputs read before the first fmi2DoStep */
 #define DEFAULT_STEP 0.001
@@ -84,20 +84,21 @@ typedef enum {
 #define P_GYRO_BIAS 39
 #define P_ATTITUDE_LATENCY 40
 #define P_EKF_GYRO_BIAS 41
-#define P_EKF_P0_BIAS_STD 42
-#define P_CONTROLLER_VARIANT 43
-#define P_ATT_BANDWIDTH 44
-#define P_ATT_DAMPING 45
-#define P_FLIP_BRAKING 46
-#define P_FLIP_TILT_GAIN 47
-#define P_FLIP_RATE_GAIN 48
-#define P_FLIP_LEAD_TIME 49
-#define P_FLIP_THRUST_GAIN 50
-#define P_LAG_RESPONSE_TIME 51
-#define P_FLIP_LAG_LEAD 52
-#define P_HANDOVER_TILT 53
-#define P_HANDOVER_RATE 54
-#define P_HANDOVER_VZ 55
+#define P_EKF_LATENCY_COMPENSATION 42
+#define P_EKF_P0_BIAS_STD 43
+#define P_CONTROLLER_VARIANT 44
+#define P_ATT_BANDWIDTH 45
+#define P_ATT_DAMPING 46
+#define P_FLIP_BRAKING 47
+#define P_FLIP_TILT_GAIN 48
+#define P_FLIP_RATE_GAIN 49
+#define P_FLIP_LEAD_TIME 50
+#define P_FLIP_THRUST_GAIN 51
+#define P_LAG_RESPONSE_TIME 52
+#define P_FLIP_LAG_LEAD 53
+#define P_HANDOVER_TILT 54
+#define P_HANDOVER_RATE 55
+#define P_HANDOVER_VZ 56
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Quadrotor"
-  guid="{fbd609d5-bbf1-51b2-8893-90b4ec092398}"
+  guid="{08d629d4-e949-5104-a7e4-f073571d351d}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"
@@ -205,19 +205,19 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 42 -->
-    <ScalarVariable name="f_B" valueReference="41" causality="output" variability="continuous" description="applied total thrust along body z (Eq 10, after limits)">
+    <ScalarVariable name="f_B" valueReference="41" causality="output" variability="continuous" description="applied total thrust along body z (Eq 10, after limits): the command; with motor lag the motors reach it only after tau_motor">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- 43 -->
-    <ScalarVariable name="tau_1" valueReference="42" causality="output" variability="continuous" description="applied control torque in the body frame (after limits), 1 component">
+    <ScalarVariable name="tau_1" valueReference="42" causality="output" variability="continuous" description="applied control torque in the body frame (after limits): the command; with motor lag see tau_act, 1 component">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 44 -->
-    <ScalarVariable name="tau_2" valueReference="43" causality="output" variability="continuous" description="applied control torque in the body frame (after limits), 2 component">
+    <ScalarVariable name="tau_2" valueReference="43" causality="output" variability="continuous" description="applied control torque in the body frame (after limits): the command; with motor lag see tau_act, 2 component">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 45 -->
-    <ScalarVariable name="tau_3" valueReference="44" causality="output" variability="continuous" description="applied control torque in the body frame (after limits), 3 component">
+    <ScalarVariable name="tau_3" valueReference="44" causality="output" variability="continuous" description="applied control torque in the body frame (after limits): the command; with motor lag see tau_act, 3 component">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 46 -->
@@ -265,179 +265,191 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="m" valueReference="56" causality="parameter" variability="fixed" initial="exact" description="vehicle mass (0 &lt; m; Fig 4)">
-      <Real unit="kg" start="0.429"/>
+    <ScalarVariable name="tau_act_1" valueReference="56" causality="output" variability="continuous" description="control torque the motors give from this point on by the controller's motor model F_hat (tau itself without motor lag); what the EKF's rate equation is driven with, 1 component">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="d" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="arm offset: motor i sits at (+-d, +-d, 0) in the body frame (Eq 10, Eq 66) (0 &lt; d; Fig 4)">
-      <Real unit="m" start="0.1785"/>
+    <ScalarVariable name="tau_act_2" valueReference="57" causality="output" variability="continuous" description="control torque the motors give from this point on by the controller's motor model F_hat (tau itself without motor lag); what the EKF's rate equation is driven with, 2 component">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="c" valueReference="58" causality="parameter" variability="fixed" initial="exact" description="yaw moment per unit thrust (moment-force coefficient, Eq 10) (0 &lt;= c; Fig 4)">
-      <Real unit="m" min="0.0" start="0.03"/>
+    <ScalarVariable name="tau_act_3" valueReference="58" causality="output" variability="continuous" description="control torque the motors give from this point on by the controller's motor model F_hat (tau itself without motor lag); what the EKF's rate equation is driven with, 3 component">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="r" valueReference="59" causality="parameter" variability="fixed" initial="exact" description="thrust-to-weight ratio; each motor gives at most r m g / 4 (0 &lt; r; Fig 4)">
-      <Real unit="1" start="3.82"/>
+    <ScalarVariable name="m" valueReference="59" causality="parameter" variability="fixed" initial="exact" description="vehicle mass (0 &lt; m; Fig 4)">
+      <Real unit="kg" start="0.429"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="J_1" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body x (0 &lt; J_1; Fig 4)">
-      <Real unit="kg.m2" start="0.004238"/>
+    <ScalarVariable name="d" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="arm offset: motor i sits at (+-d, +-d, 0) in the body frame (Eq 10, Eq 66) (0 &lt; d; Fig 4)">
+      <Real unit="m" start="0.1785"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="J_2" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body y (0 &lt; J_2; Fig 4)">
-      <Real unit="kg.m2" start="0.004986"/>
+    <ScalarVariable name="c" valueReference="61" causality="parameter" variability="fixed" initial="exact" description="yaw moment per unit thrust (moment-force coefficient, Eq 10) (0 &lt;= c; Fig 4)">
+      <Real unit="m" min="0.0" start="0.03"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="J_3" valueReference="62" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body z (0 &lt; J_3; Fig 4)">
-      <Real unit="kg.m2" start="0.008804"/>
+    <ScalarVariable name="r" valueReference="62" causality="parameter" variability="fixed" initial="exact" description="thrust-to-weight ratio; each motor gives at most r m g / 4 (0 &lt; r; Fig 4)">
+      <Real unit="1" start="3.82"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="g" valueReference="63" causality="parameter" variability="fixed" initial="exact" description="gravitational acceleration along -z of the inertial frame (0 &lt;= g; not given in the paper; standard value)">
-      <Real unit="m/s2" min="0.0" start="9.81"/>
+    <ScalarVariable name="J_1" valueReference="63" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body x (0 &lt; J_1; Fig 4)">
+      <Real unit="kg.m2" start="0.004238"/>
     </ScalarVariable>
     <!-- 65 -->
+    <ScalarVariable name="J_2" valueReference="64" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body y (0 &lt; J_2; Fig 4)">
+      <Real unit="kg.m2" start="0.004986"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="J_3" valueReference="65" causality="parameter" variability="fixed" initial="exact" description="principal moment of inertia about body z (0 &lt; J_3; Fig 4)">
+      <Real unit="kg.m2" start="0.008804"/>
+    </ScalarVariable>
+    <!-- 67 -->
+    <ScalarVariable name="g" valueReference="66" causality="parameter" variability="fixed" initial="exact" description="gravitational acceleration along -z of the inertial frame (0 &lt;= g; not given in the paper; standard value)">
+      <Real unit="m/s2" min="0.0" start="9.81"/>
+    </ScalarVariable>
+    <!-- 68 -->
     <ScalarVariable name="use_motor_limits" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="1: each motor thrust F_i is held in [0, r m g / 4]; 0: thrusts are unlimited (0 &lt;= use_motor_limits &lt;= 1; motor bound from r of Fig 4)">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 66 -->
-    <ScalarVariable name="tau_motor" valueReference="64" causality="parameter" variability="fixed" initial="exact" description="time constant of the first-order motor lag dF_act/dt = (F_i - F_act_i)/tau_motor (F_i after the limits); 0: no lag, the thrust is the command (0 &lt;= tau_motor &lt;= 1; project choice (issue 11): 0 = the paper's ideal motors)">
+    <!-- 69 -->
+    <ScalarVariable name="tau_motor" valueReference="67" causality="parameter" variability="fixed" initial="exact" description="time constant of the first-order motor lag dF_act/dt = (F_i - F_act_i)/tau_motor (F_i after the limits); 0: no lag, the thrust is the command (0 &lt;= tau_motor &lt;= 1; project choice (issue 11): 0 = the paper's ideal motors)">
       <Real unit="s" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <!-- 67 -->
-    <ScalarVariable name="drag_xy" valueReference="65" causality="parameter" variability="fixed" initial="exact" description="linear drag coefficient in the body x-y plane (the rotor plane) (0 &lt;= drag_xy; project choice (issue 11): 0 = the paper's drag-free vehicle)">
-      <Real unit="N.s/m" min="0.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- 68 -->
-    <ScalarVariable name="drag_z" valueReference="66" causality="parameter" variability="fixed" initial="exact" description="linear drag coefficient along the body z axis (the thrust axis) (0 &lt;= drag_z; project choice (issue 11): 0 = the paper's drag-free vehicle)">
-      <Real unit="N.s/m" min="0.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- 69 -->
-    <ScalarVariable name="mass_error" valueReference="67" causality="parameter" variability="fixed" initial="exact" description="relative error of the believed mass: the true mass is m (1 + mass_error) (-1 &lt; mass_error &lt;= 1; project choice (issue 11): 0 = the model is exact)">
-      <Real unit="1" max="1.0" start="0.0"/>
-    </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="inertia_error" valueReference="68" causality="parameter" variability="fixed" initial="exact" description="relative error of the believed inertia: the true inertia is J_i (1 + inertia_error), i = 1, 2, 3 (-1 &lt; inertia_error &lt;= 1; project choice (issue 11): 0 = the model is exact)">
-      <Real unit="1" max="1.0" start="0.0"/>
+    <ScalarVariable name="drag_xy" valueReference="68" causality="parameter" variability="fixed" initial="exact" description="linear drag coefficient in the body x-y plane (the rotor plane) (0 &lt;= drag_xy; project choice (issue 11): 0 = the paper's drag-free vehicle)">
+      <Real unit="N.s/m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- 71 -->
+    <ScalarVariable name="drag_z" valueReference="69" causality="parameter" variability="fixed" initial="exact" description="linear drag coefficient along the body z axis (the thrust axis) (0 &lt;= drag_z; project choice (issue 11): 0 = the paper's drag-free vehicle)">
+      <Real unit="N.s/m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 72 -->
+    <ScalarVariable name="mass_error" valueReference="70" causality="parameter" variability="fixed" initial="exact" description="relative error of the believed mass: the true mass is m (1 + mass_error) (-1 &lt; mass_error &lt;= 1; project choice (issue 11): 0 = the model is exact)">
+      <Real unit="1" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 73 -->
+    <ScalarVariable name="inertia_error" valueReference="71" causality="parameter" variability="fixed" initial="exact" description="relative error of the believed inertia: the true inertia is J_i (1 + inertia_error), i = 1, 2, 3 (-1 &lt; inertia_error &lt;= 1; project choice (issue 11): 0 = the model is exact)">
+      <Real unit="1" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 74 -->
     <ScalarVariable name="n_substeps" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="RK4 substeps per communication step of the co-simulation solver (1 &lt;= n_substeps &lt;= 10000; project choice)">
       <Integer min="1" max="10000" start="1"/>
     </ScalarVariable>
-    <!-- 72 -->
-    <ScalarVariable name="L" valueReference="69" causality="parameter" variability="fixed" initial="exact" description="force disturbance observer gain; the estimate d_hat converges as exp(-L t) (Eq 24-28) (0 &lt; L; not given in the paper; project choice (model/params.py))">
-      <Real unit="1/s" start="10.0"/>
-    </ScalarVariable>
-    <!-- 73 -->
-    <ScalarVariable name="L_r" valueReference="70" causality="parameter" variability="fixed" initial="exact" description="torque disturbance observer gain; tau_d_hat converges as exp(-L_r t) (Eq 32) (0 &lt; L_r; not given in the paper; project choice (model/params.py))">
-      <Real unit="1/s" start="10.0"/>
-    </ScalarVariable>
-    <!-- 74 -->
-    <ScalarVariable name="K_p" valueReference="71" causality="parameter" variability="fixed" initial="exact" description="outer-loop position gain inside tanh (Eq 38) (0 &lt; K_p; Section VII)">
-      <Real unit="1/m" start="4.0"/>
-    </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="K_d" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="outer-loop velocity gain inside tanh (Eq 38) (0 &lt; K_d; Section VII)">
-      <Real unit="s/m" start="3.0"/>
+    <ScalarVariable name="L" valueReference="72" causality="parameter" variability="fixed" initial="exact" description="force disturbance observer gain; the estimate d_hat converges as exp(-L t) (Eq 24-28) (0 &lt; L; not given in the paper; project choice (model/params.py))">
+      <Real unit="1/s" start="10.0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="lambda_1" valueReference="73" causality="parameter" variability="fixed" initial="exact" description="bound of the position term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_1; Section VII)">
-      <Real unit="m/s2" start="2.5"/>
+    <ScalarVariable name="L_r" valueReference="73" causality="parameter" variability="fixed" initial="exact" description="torque disturbance observer gain; tau_d_hat converges as exp(-L_r t) (Eq 32) (0 &lt; L_r; not given in the paper; project choice (model/params.py))">
+      <Real unit="1/s" start="10.0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="lambda_2" valueReference="74" causality="parameter" variability="fixed" initial="exact" description="bound of the velocity term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_2; Section VII)">
-      <Real unit="m/s2" start="2.5"/>
+    <ScalarVariable name="K_p" valueReference="74" causality="parameter" variability="fixed" initial="exact" description="outer-loop position gain inside tanh (Eq 38) (0 &lt; K_p; Section VII)">
+      <Real unit="1/m" start="4.0"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="zeta" valueReference="75" causality="parameter" variability="fixed" initial="exact" description="damping ratio of the command filter (Eq 51) (0 &lt; zeta; not given in the paper; project choice (model/params.py))">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="K_d" valueReference="75" causality="parameter" variability="fixed" initial="exact" description="outer-loop velocity gain inside tanh (Eq 38) (0 &lt; K_d; Section VII)">
+      <Real unit="s/m" start="3.0"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="omega_n" valueReference="76" causality="parameter" variability="fixed" initial="exact" description="natural frequency of the command filter (Eq 51) (0 &lt; omega_n; not given in the paper; project choice (model/params.py))">
-      <Real unit="rad/s" start="10.0"/>
+    <ScalarVariable name="lambda_1" valueReference="76" causality="parameter" variability="fixed" initial="exact" description="bound of the position term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_1; Section VII)">
+      <Real unit="m/s2" start="2.5"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="K_r" valueReference="77" causality="parameter" variability="fixed" initial="exact" description="attitude gain K_r (times identity) of the inner loop (Eq 56, 63) (0 &lt; K_r; Section VII)">
-      <Real unit="N.m" start="5.0"/>
+    <ScalarVariable name="lambda_2" valueReference="77" causality="parameter" variability="fixed" initial="exact" description="bound of the velocity term of U_t (Eq 38); Eq 50 needs lambda_1 + lambda_2 &lt; g (0 &lt; lambda_2; Section VII)">
+      <Real unit="m/s2" start="2.5"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="Q_r" valueReference="78" causality="parameter" variability="fixed" initial="exact" description="rate gain, the paper's Q-acute (times identity) of the inner loop (Eq 61, 63) (0 &lt; Q_r; Section VII)">
-      <Real unit="N.m.s" start="2.0"/>
+    <ScalarVariable name="zeta" valueReference="78" causality="parameter" variability="fixed" initial="exact" description="damping ratio of the command filter (Eq 51) (0 &lt; zeta; not given in the paper; project choice (model/params.py))">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="K_I" valueReference="79" causality="parameter" variability="fixed" initial="exact" description="integral gain K_I (times identity) of the inner loop (Eq 56-63) (0 &lt; K_I; Section VII)">
-      <Real unit="1/(kg.m2)" start="0.003"/>
+    <ScalarVariable name="omega_n" valueReference="79" causality="parameter" variability="fixed" initial="exact" description="natural frequency of the command filter (Eq 51) (0 &lt; omega_n; not given in the paper; project choice (model/params.py))">
+      <Real unit="rad/s" start="10.0"/>
     </ScalarVariable>
     <!-- 83 -->
+    <ScalarVariable name="K_r" valueReference="80" causality="parameter" variability="fixed" initial="exact" description="attitude gain K_r (times identity) of the inner loop (Eq 56, 63) (0 &lt; K_r; Section VII)">
+      <Real unit="N.m" start="5.0"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="Q_r" valueReference="81" causality="parameter" variability="fixed" initial="exact" description="rate gain, the paper's Q-acute (times identity) of the inner loop (Eq 61, 63) (0 &lt; Q_r; Section VII)">
+      <Real unit="N.m.s" start="2.0"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="K_I" valueReference="82" causality="parameter" variability="fixed" initial="exact" description="integral gain K_I (times identity) of the inner loop (Eq 56-63) (0 &lt; K_I; Section VII)">
+      <Real unit="1/(kg.m2)" start="0.003"/>
+    </ScalarVariable>
+    <!-- 86 -->
     <ScalarVariable name="use_exact_feedforward" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="1: feed-forward J (R_e omega_c_dot - S(omega) R_e omega_c) (exact, docs/errata.md); 0: the paper's printed J (omega_c_dot - S(omega) omega_c) (Eq 63) (0 &lt;= use_exact_feedforward &lt;= 1; docs/errata.md erratum of Eq 62/63)">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 84 -->
-    <ScalarVariable name="alpha" valueReference="80" causality="parameter" variability="fixed" initial="exact" description="recovery thrust fraction: F_i = alpha T_m/4 + (1 - alpha) T_m/4 phi/180 (Eq 67) (0 &lt; alpha &lt; 1; not given in the paper; project choice (model/params.py))">
+    <!-- 87 -->
+    <ScalarVariable name="alpha" valueReference="83" causality="parameter" variability="fixed" initial="exact" description="recovery thrust fraction: F_i = alpha T_m/4 + (1 - alpha) T_m/4 phi/180 (Eq 67) (0 &lt; alpha &lt; 1; not given in the paper; project choice (model/params.py))">
       <Real unit="1" start="0.1"/>
     </ScalarVariable>
-    <!-- 85 -->
-    <ScalarVariable name="cone_angle" valueReference="81" causality="parameter" variability="fixed" initial="exact" description="tilt below which the recovery of Section VI ends for good (Eq 65-67) (0 &lt; cone_angle &lt; 180; Section VI)">
+    <!-- 88 -->
+    <ScalarVariable name="cone_angle" valueReference="84" causality="parameter" variability="fixed" initial="exact" description="tilt below which the recovery of Section VI ends for good (Eq 65-67) (0 &lt; cone_angle &lt; 180; Section VI)">
       <Real unit="deg" start="30.0"/>
     </ScalarVariable>
-    <!-- 86 -->
+    <!-- 89 -->
     <ScalarVariable name="use_recovery" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="1: Section VI's up-down recovery from the start of the flight until the tilt first drops to cone_angle; 0: off (0 &lt;= use_recovery &lt;= 1; Section VI)">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 87 -->
+    <!-- 90 -->
     <ScalarVariable name="attitude_source" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="0: the controller uses the true attitude and rate; 1: the estimate inputs sigma_hat, omega_hat (position and velocity are always the true ones) (0 &lt;= attitude_source &lt;= 1; project choice)">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 88 -->
+    <!-- 91 -->
     <ScalarVariable name="controller_variant" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="0: the paper's laws as printed; 1: the limits-aware variant (priority allocation, flip-and-brake recovery, retuned attitude gains; model/variant.py) (0 &lt;= controller_variant &lt;= 1; project choice (issue 5))">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 89 -->
-    <ScalarVariable name="att_bandwidth" valueReference="82" causality="parameter" variability="fixed" initial="exact" description="variant: natural frequency of the linearised attitude loop on the slower tilt axis; K_r = 4 att_bandwidth^2 max(J_1, J_2) (0 &lt; att_bandwidth; project choice (issue 5): see model/params.py)">
+    <!-- 92 -->
+    <ScalarVariable name="att_bandwidth" valueReference="85" causality="parameter" variability="fixed" initial="exact" description="variant: natural frequency of the linearised attitude loop on the slower tilt axis; K_r = 4 att_bandwidth^2 max(J_1, J_2) (0 &lt; att_bandwidth; project choice (issue 5): see model/params.py)">
       <Real unit="rad/s" start="20.0"/>
     </ScalarVariable>
-    <!-- 90 -->
-    <ScalarVariable name="att_damping" valueReference="83" causality="parameter" variability="fixed" initial="exact" description="variant: damping ratio of the linearised attitude loop on every axis; Q_i = att_damping sqrt(K_r J_i) (0 &lt; att_damping; project choice (issue 5): see model/params.py)">
+    <!-- 93 -->
+    <ScalarVariable name="att_damping" valueReference="86" causality="parameter" variability="fixed" initial="exact" description="variant: damping ratio of the linearised attitude loop on every axis; Q_i = att_damping sqrt(K_r J_i) (0 &lt; att_damping; project choice (issue 5): see model/params.py)">
       <Real unit="1" start="0.9"/>
     </ScalarVariable>
-    <!-- 91 -->
-    <ScalarVariable name="flip_braking" valueReference="84" causality="parameter" variability="fixed" initial="exact" description="variant: share of the largest angular acceleration used by the square-root braking curve of the flip (0 &lt; flip_braking &lt;= 1; project choice (issue 5): see model/params.py)">
+    <!-- 94 -->
+    <ScalarVariable name="flip_braking" valueReference="87" causality="parameter" variability="fixed" initial="exact" description="variant: share of the largest angular acceleration used by the square-root braking curve of the flip (0 &lt; flip_braking &lt;= 1; project choice (issue 5): see model/params.py)">
       <Real unit="1" max="1.0" start="0.7"/>
     </ScalarVariable>
-    <!-- 92 -->
-    <ScalarVariable name="flip_tilt_gain" valueReference="85" causality="parameter" variability="fixed" initial="exact" description="variant: slope of the flip's desired tilt rate near upright (linear part of the braking curve) (0 &lt; flip_tilt_gain; project choice (issue 5): see model/params.py)">
+    <!-- 95 -->
+    <ScalarVariable name="flip_tilt_gain" valueReference="88" causality="parameter" variability="fixed" initial="exact" description="variant: slope of the flip's desired tilt rate near upright (linear part of the braking curve) (0 &lt; flip_tilt_gain; project choice (issue 5): see model/params.py)">
       <Real unit="1/s" start="40.0"/>
     </ScalarVariable>
-    <!-- 93 -->
-    <ScalarVariable name="flip_rate_gain" valueReference="86" causality="parameter" variability="fixed" initial="exact" description="variant: gain of the flip's rate loop, angular acceleration per rate error (0 &lt; flip_rate_gain; project choice (issue 5): see model/params.py)">
+    <!-- 96 -->
+    <ScalarVariable name="flip_rate_gain" valueReference="89" causality="parameter" variability="fixed" initial="exact" description="variant: gain of the flip's rate loop, angular acceleration per rate error (0 &lt; flip_rate_gain; project choice (issue 5): see model/params.py)">
       <Real unit="1/s" start="160.0"/>
     </ScalarVariable>
-    <!-- 94 -->
-    <ScalarVariable name="flip_lead_time" valueReference="87" causality="parameter" variability="fixed" initial="exact" description="variant: look-ahead of the up direction (body frame) for the choice of the flip's tilt axis while inverted (0 &lt;= flip_lead_time &lt;= 1; project choice (issue 5): see model/params.py)">
+    <!-- 97 -->
+    <ScalarVariable name="flip_lead_time" valueReference="90" causality="parameter" variability="fixed" initial="exact" description="variant: look-ahead of the up direction (body frame) for the choice of the flip's tilt axis while inverted (0 &lt;= flip_lead_time &lt;= 1; project choice (issue 5): see model/params.py)">
       <Real unit="s" min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <!-- 95 -->
-    <ScalarVariable name="flip_thrust_gain" valueReference="88" causality="parameter" variability="fixed" initial="exact" description="variant: vertical-speed gain of the flip's thrust request (0 &lt;= flip_thrust_gain; project choice (issue 5): see model/params.py)">
+    <!-- 98 -->
+    <ScalarVariable name="flip_thrust_gain" valueReference="91" causality="parameter" variability="fixed" initial="exact" description="variant: vertical-speed gain of the flip's thrust request (0 &lt;= flip_thrust_gain; project choice (issue 5): see model/params.py)">
       <Real unit="1/s" min="0.0" start="50.0"/>
     </ScalarVariable>
-    <!-- 96 -->
-    <ScalarVariable name="lag_response_time" valueReference="89" causality="parameter" variability="fixed" initial="exact" description="variant: time constant with which the lag-compensated motor commands bring the predicted thrust to the allocated one (gain tau_motor / lag_response_time, at least 1); no effect without motor lag (0 &lt; lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)">
+    <!-- 99 -->
+    <ScalarVariable name="lag_response_time" valueReference="92" causality="parameter" variability="fixed" initial="exact" description="variant: time constant with which the lag-compensated motor commands bring the predicted thrust to the allocated one (gain tau_motor / lag_response_time, at least 1); no effect without motor lag (0 &lt; lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)">
       <Real unit="s" max="1.0" start="0.005"/>
     </ScalarVariable>
-    <!-- 97 -->
-    <ScalarVariable name="flip_lag_lead" valueReference="90" causality="parameter" variability="fixed" initial="exact" description="variant: the flip's braking curve and thrust look ahead by flip_lag_lead tau_motor (the motors' lag); 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)">
+    <!-- 100 -->
+    <ScalarVariable name="flip_lag_lead" valueReference="93" causality="parameter" variability="fixed" initial="exact" description="variant: the flip's braking curve and thrust look ahead by flip_lag_lead tau_motor (the motors' lag); 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)">
       <Real unit="1" min="0.0" max="10.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 98 -->
-    <ScalarVariable name="handover_tilt" valueReference="91" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the tilt is below this (and the rate and fall are small) (0 &lt; handover_tilt &lt;= 45; project choice (issue 5): see model/params.py)">
+    <!-- 101 -->
+    <ScalarVariable name="handover_tilt" valueReference="94" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the tilt is below this (and the rate and fall are small) (0 &lt; handover_tilt &lt;= 45; project choice (issue 5): see model/params.py)">
       <Real unit="deg" max="45.0" start="5.0"/>
     </ScalarVariable>
-    <!-- 99 -->
-    <ScalarVariable name="handover_rate" valueReference="92" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the roll/pitch rate |(omega_1, omega_2)| is below this (and the tilt and fall are small) (0 &lt; handover_rate &lt;= 10; project choice (issue 5): see model/params.py)">
+    <!-- 102 -->
+    <ScalarVariable name="handover_rate" valueReference="95" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the roll/pitch rate |(omega_1, omega_2)| is below this (and the tilt and fall are small) (0 &lt; handover_rate &lt;= 10; project choice (issue 5): see model/params.py)">
       <Real unit="rad/s" max="10.0" start="1.0"/>
     </ScalarVariable>
-    <!-- 100 -->
-    <ScalarVariable name="handover_vz" valueReference="93" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the vertical speed v_z is above minus this, i.e. the fall is arrested (and tilt and rate are small) (0 &lt;= handover_vz &lt;= 5; project choice (issue 5): see model/params.py)">
+    <!-- 103 -->
+    <ScalarVariable name="handover_vz" valueReference="96" causality="parameter" variability="fixed" initial="exact" description="variant: the flip hands over to the nominal law only when the vertical speed v_z is above minus this, i.e. the fall is arrested (and tilt and rate are small) (0 &lt;= handover_vz &lt;= 5; project choice (issue 5): see model/params.py)">
       <Real unit="m/s" min="0.0" max="5.0" start="0.2"/>
     </ScalarVariable>
   </ModelVariables>
@@ -478,6 +490,9 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies="26 27 28"/>
       <Unknown index="56" dependencies="26 27 28 29 30"/>
+      <Unknown index="57" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="58" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="59" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="38"/>
@@ -499,6 +514,9 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -61,44 +61,47 @@ static const VarInfo REAL_VARS[FMU_MAX1(N_REAL_VARS)] = {
     {"sigma_c_3", KIND_OUTPUT, 16}, /* vr 53 */
     {"phi", KIND_OUTPUT, 17}, /* vr 54 */
     {"recovery", KIND_OUTPUT, 18}, /* vr 55 */
-    {"m", KIND_PARAM, 0}, /* vr 56 */
-    {"d", KIND_PARAM, 1}, /* vr 57 */
-    {"c", KIND_PARAM, 2}, /* vr 58 */
-    {"r", KIND_PARAM, 3}, /* vr 59 */
-    {"J_1", KIND_PARAM, 4}, /* vr 60 */
-    {"J_2", KIND_PARAM, 5}, /* vr 61 */
-    {"J_3", KIND_PARAM, 6}, /* vr 62 */
-    {"g", KIND_PARAM, 7}, /* vr 63 */
-    {"tau_motor", KIND_PARAM, 9}, /* vr 64 */
-    {"drag_xy", KIND_PARAM, 10}, /* vr 65 */
-    {"drag_z", KIND_PARAM, 11}, /* vr 66 */
-    {"mass_error", KIND_PARAM, 12}, /* vr 67 */
-    {"inertia_error", KIND_PARAM, 13}, /* vr 68 */
-    {"L", KIND_PARAM, 15}, /* vr 69 */
-    {"L_r", KIND_PARAM, 16}, /* vr 70 */
-    {"K_p", KIND_PARAM, 17}, /* vr 71 */
-    {"K_d", KIND_PARAM, 18}, /* vr 72 */
-    {"lambda_1", KIND_PARAM, 19}, /* vr 73 */
-    {"lambda_2", KIND_PARAM, 20}, /* vr 74 */
-    {"zeta", KIND_PARAM, 21}, /* vr 75 */
-    {"omega_n", KIND_PARAM, 22}, /* vr 76 */
-    {"K_r", KIND_PARAM, 23}, /* vr 77 */
-    {"Q_r", KIND_PARAM, 24}, /* vr 78 */
-    {"K_I", KIND_PARAM, 25}, /* vr 79 */
-    {"alpha", KIND_PARAM, 27}, /* vr 80 */
-    {"cone_angle", KIND_PARAM, 28}, /* vr 81 */
-    {"att_bandwidth", KIND_PARAM, 44}, /* vr 82 */
-    {"att_damping", KIND_PARAM, 45}, /* vr 83 */
-    {"flip_braking", KIND_PARAM, 46}, /* vr 84 */
-    {"flip_tilt_gain", KIND_PARAM, 47}, /* vr 85 */
-    {"flip_rate_gain", KIND_PARAM, 48}, /* vr 86 */
-    {"flip_lead_time", KIND_PARAM, 49}, /* vr 87 */
-    {"flip_thrust_gain", KIND_PARAM, 50}, /* vr 88 */
-    {"lag_response_time", KIND_PARAM, 51}, /* vr 89 */
-    {"flip_lag_lead", KIND_PARAM, 52}, /* vr 90 */
-    {"handover_tilt", KIND_PARAM, 53}, /* vr 91 */
-    {"handover_rate", KIND_PARAM, 54}, /* vr 92 */
-    {"handover_vz", KIND_PARAM, 55}, /* vr 93 */
+    {"tau_act_1", KIND_OUTPUT, 19}, /* vr 56 */
+    {"tau_act_2", KIND_OUTPUT, 20}, /* vr 57 */
+    {"tau_act_3", KIND_OUTPUT, 21}, /* vr 58 */
+    {"m", KIND_PARAM, 0}, /* vr 59 */
+    {"d", KIND_PARAM, 1}, /* vr 60 */
+    {"c", KIND_PARAM, 2}, /* vr 61 */
+    {"r", KIND_PARAM, 3}, /* vr 62 */
+    {"J_1", KIND_PARAM, 4}, /* vr 63 */
+    {"J_2", KIND_PARAM, 5}, /* vr 64 */
+    {"J_3", KIND_PARAM, 6}, /* vr 65 */
+    {"g", KIND_PARAM, 7}, /* vr 66 */
+    {"tau_motor", KIND_PARAM, 9}, /* vr 67 */
+    {"drag_xy", KIND_PARAM, 10}, /* vr 68 */
+    {"drag_z", KIND_PARAM, 11}, /* vr 69 */
+    {"mass_error", KIND_PARAM, 12}, /* vr 70 */
+    {"inertia_error", KIND_PARAM, 13}, /* vr 71 */
+    {"L", KIND_PARAM, 15}, /* vr 72 */
+    {"L_r", KIND_PARAM, 16}, /* vr 73 */
+    {"K_p", KIND_PARAM, 17}, /* vr 74 */
+    {"K_d", KIND_PARAM, 18}, /* vr 75 */
+    {"lambda_1", KIND_PARAM, 19}, /* vr 76 */
+    {"lambda_2", KIND_PARAM, 20}, /* vr 77 */
+    {"zeta", KIND_PARAM, 21}, /* vr 78 */
+    {"omega_n", KIND_PARAM, 22}, /* vr 79 */
+    {"K_r", KIND_PARAM, 23}, /* vr 80 */
+    {"Q_r", KIND_PARAM, 24}, /* vr 81 */
+    {"K_I", KIND_PARAM, 25}, /* vr 82 */
+    {"alpha", KIND_PARAM, 27}, /* vr 83 */
+    {"cone_angle", KIND_PARAM, 28}, /* vr 84 */
+    {"att_bandwidth", KIND_PARAM, 45}, /* vr 85 */
+    {"att_damping", KIND_PARAM, 46}, /* vr 86 */
+    {"flip_braking", KIND_PARAM, 47}, /* vr 87 */
+    {"flip_tilt_gain", KIND_PARAM, 48}, /* vr 88 */
+    {"flip_rate_gain", KIND_PARAM, 49}, /* vr 89 */
+    {"flip_lead_time", KIND_PARAM, 50}, /* vr 90 */
+    {"flip_thrust_gain", KIND_PARAM, 51}, /* vr 91 */
+    {"lag_response_time", KIND_PARAM, 52}, /* vr 92 */
+    {"flip_lag_lead", KIND_PARAM, 53}, /* vr 93 */
+    {"handover_tilt", KIND_PARAM, 54}, /* vr 94 */
+    {"handover_rate", KIND_PARAM, 55}, /* vr 95 */
+    {"handover_vz", KIND_PARAM, 56}, /* vr 96 */
 };
 /* Integer variables by value reference */
 static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
@@ -107,10 +110,10 @@ static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
     {"use_exact_feedforward", KIND_PARAM, 26}, /* vr 2 */
     {"use_recovery", KIND_PARAM, 29}, /* vr 3 */
     {"attitude_source", KIND_PARAM, 30}, /* vr 4 */
-    {"controller_variant", KIND_PARAM, 43}, /* vr 5 */
+    {"controller_variant", KIND_PARAM, 44}, /* vr 5 */
 };
-static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz"};
-static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_latency_compensation", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 1.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2};
 static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
@@ -154,6 +157,7 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= gyro_bias */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= attitude_latency <= 1 */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_gyro_bias <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_latency_compensation <= 1 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_bias_std */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= controller_variant <= 1 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_bandwidth */
@@ -174,7 +178,7 @@ static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
 static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
 static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3", "F_act_1", "F_act_2", "F_act_3", "F_act_4"};
 static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)", "der(F_act_1)", "der(F_act_2)", "der(F_act_3)", "der(F_act_4)"};
-static const char *const OUTPUT_NAMES[FMU_MAX1(MODEL_NY)] = {"F_1", "F_2", "F_3", "F_4", "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z", "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery"};
+static const char *const OUTPUT_NAMES[FMU_MAX1(MODEL_NY)] = {"F_1", "F_2", "F_3", "F_4", "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z", "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery", "tau_act_1", "tau_act_2", "tau_act_3"};
 static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "F_hat_1", "F_hat_2", "F_hat_3", "F_hat_4", "recovery_latch", "initialised"};
 static const char *const LOG_CATEGORY_NAMES[N_LOG_CATEGORIES] = {"logStatusError", "logStatusWarning", "logStatusDiscard"};
 /* the status a message of each category carries */

@@ -31,6 +31,7 @@ extern "C" {
 /* Add prefix to internal symbols */
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -45,6 +46,7 @@ extern "C" {
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_sq CASADI_PREFIX(sq)
 
 /* Symbol visibility in DLLs */
@@ -94,7 +96,8 @@ CASADI_SYMBOL_EXPORT int mrpquad_mrp_casadi_real_size(void) { return (int) sizeo
 static const casadi_int casadi_s0[3] = {3, 1, 1};
 static const casadi_int casadi_s1[3] = {3, 3, 1};
 static const casadi_int casadi_s2[3] = {6, 6, 1};
-static const casadi_int casadi_s3[3] = {1, 1, 1};
+static const casadi_int casadi_s3[3] = {9, 9, 1};
+static const casadi_int casadi_s4[3] = {1, 1, 1};
 
 /* mrpquad_mrp_R:(sigma[3])->(R[3x3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -1272,8 +1275,707 @@ CASADI_SYMBOL_EXPORT int mrpquad_mrp_shadow_covariance_work_bytes(casadi_int *sz
   return 0;
 }
 
-/* mrpquad_mrp_relative:(sigma[3],sigma_c[3])->(sigma_e[3]) */
+/* mrpquad_mrp_shadow_covariance_9:(sigma[3],P[9x9])->(P_s[9x9]) */
 static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=(2.*a00);
+  a02=(a01*a00);
+  a03=casadi_sq(a00);
+  a04=arg[0]? arg[0][1] : 0;
+  a05=casadi_sq(a04);
+  a03=(a03+a05);
+  a05=arg[0]? arg[0][2] : 0;
+  a06=casadi_sq(a05);
+  a03=(a03+a06);
+  a06=casadi_sq(a03);
+  a07=1.0000000000000000e-300;
+  a06=casadi_fmax(a06,a07);
+  a02=(a02/a06);
+  a03=casadi_fmax(a03,a07);
+  a03=(1./a03);
+  a02=(a02-a03);
+  a07=arg[1]? arg[1][0] : 0;
+  a08=(a02*a07);
+  a09=(a01*a04);
+  a09=(a09/a06);
+  a10=arg[1]? arg[1][1] : 0;
+  a11=(a09*a10);
+  a08=(a08+a11);
+  a01=(a01*a05);
+  a01=(a01/a06);
+  a11=arg[1]? arg[1][2] : 0;
+  a12=(a01*a11);
+  a08=(a08+a12);
+  a12=(a08*a02);
+  a13=arg[1]? arg[1][9] : 0;
+  a14=(a02*a13);
+  a15=arg[1]? arg[1][10] : 0;
+  a16=(a09*a15);
+  a14=(a14+a16);
+  a16=arg[1]? arg[1][11] : 0;
+  a17=(a01*a16);
+  a14=(a14+a17);
+  a17=(a14*a09);
+  a12=(a12+a17);
+  a17=arg[1]? arg[1][18] : 0;
+  a18=(a02*a17);
+  a19=arg[1]? arg[1][19] : 0;
+  a20=(a09*a19);
+  a18=(a18+a20);
+  a20=arg[1]? arg[1][20] : 0;
+  a21=(a01*a20);
+  a18=(a18+a21);
+  a21=(a18*a01);
+  a12=(a12+a21);
+  if (res[0]!=0) res[0][0]=a12;
+  a12=5.0000000000000000e-01;
+  a21=(2.*a04);
+  a22=(a21*a00);
+  a22=(a22/a06);
+  a23=(a22*a07);
+  a24=(a21*a04);
+  a24=(a24/a06);
+  a24=(a24-a03);
+  a25=(a24*a10);
+  a23=(a23+a25);
+  a21=(a21*a05);
+  a21=(a21/a06);
+  a25=(a21*a11);
+  a23=(a23+a25);
+  a25=(a23*a02);
+  a26=(a22*a13);
+  a27=(a24*a15);
+  a26=(a26+a27);
+  a27=(a21*a16);
+  a26=(a26+a27);
+  a27=(a26*a09);
+  a25=(a25+a27);
+  a27=(a22*a17);
+  a28=(a24*a19);
+  a27=(a27+a28);
+  a28=(a21*a20);
+  a27=(a27+a28);
+  a28=(a27*a01);
+  a25=(a25+a28);
+  a28=(a08*a22);
+  a29=(a14*a24);
+  a28=(a28+a29);
+  a29=(a18*a21);
+  a28=(a28+a29);
+  a29=(a25+a28);
+  a29=(a12*a29);
+  if (res[0]!=0) res[0][1]=a29;
+  a29=(2.*a05);
+  a00=(a29*a00);
+  a00=(a00/a06);
+  a07=(a00*a07);
+  a04=(a29*a04);
+  a04=(a04/a06);
+  a10=(a04*a10);
+  a07=(a07+a10);
+  a29=(a29*a05);
+  a29=(a29/a06);
+  a29=(a29-a03);
+  a11=(a29*a11);
+  a07=(a07+a11);
+  a11=(a07*a02);
+  a13=(a00*a13);
+  a15=(a04*a15);
+  a13=(a13+a15);
+  a16=(a29*a16);
+  a13=(a13+a16);
+  a16=(a13*a09);
+  a11=(a11+a16);
+  a17=(a00*a17);
+  a19=(a04*a19);
+  a17=(a17+a19);
+  a20=(a29*a20);
+  a17=(a17+a20);
+  a20=(a17*a01);
+  a11=(a11+a20);
+  a08=(a08*a00);
+  a14=(a14*a04);
+  a08=(a08+a14);
+  a18=(a18*a29);
+  a08=(a08+a18);
+  a18=(a11+a08);
+  a18=(a12*a18);
+  if (res[0]!=0) res[0][2]=a18;
+  a18=arg[1]? arg[1][3] : 0;
+  a14=(a18*a02);
+  a20=arg[1]? arg[1][12] : 0;
+  a19=(a20*a09);
+  a14=(a14+a19);
+  a19=arg[1]? arg[1][21] : 0;
+  a16=(a19*a01);
+  a14=(a14+a16);
+  a16=arg[1]? arg[1][27] : 0;
+  a15=(a02*a16);
+  a03=arg[1]? arg[1][28] : 0;
+  a06=(a09*a03);
+  a15=(a15+a06);
+  a06=arg[1]? arg[1][29] : 0;
+  a05=(a01*a06);
+  a15=(a15+a05);
+  a05=(a14+a15);
+  a05=(a12*a05);
+  if (res[0]!=0) res[0][3]=a05;
+  a05=arg[1]? arg[1][4] : 0;
+  a10=(a05*a02);
+  a30=arg[1]? arg[1][13] : 0;
+  a31=(a30*a09);
+  a10=(a10+a31);
+  a31=arg[1]? arg[1][22] : 0;
+  a32=(a31*a01);
+  a10=(a10+a32);
+  a32=arg[1]? arg[1][36] : 0;
+  a33=(a02*a32);
+  a34=arg[1]? arg[1][37] : 0;
+  a35=(a09*a34);
+  a33=(a33+a35);
+  a35=arg[1]? arg[1][38] : 0;
+  a36=(a01*a35);
+  a33=(a33+a36);
+  a36=(a10+a33);
+  a36=(a12*a36);
+  if (res[0]!=0) res[0][4]=a36;
+  a36=arg[1]? arg[1][5] : 0;
+  a37=(a36*a02);
+  a38=arg[1]? arg[1][14] : 0;
+  a39=(a38*a09);
+  a37=(a37+a39);
+  a39=arg[1]? arg[1][23] : 0;
+  a40=(a39*a01);
+  a37=(a37+a40);
+  a40=arg[1]? arg[1][45] : 0;
+  a41=(a02*a40);
+  a42=arg[1]? arg[1][46] : 0;
+  a43=(a09*a42);
+  a41=(a41+a43);
+  a43=arg[1]? arg[1][47] : 0;
+  a44=(a01*a43);
+  a41=(a41+a44);
+  a44=(a37+a41);
+  a44=(a12*a44);
+  if (res[0]!=0) res[0][5]=a44;
+  a44=arg[1]? arg[1][6] : 0;
+  a45=(a44*a02);
+  a46=arg[1]? arg[1][15] : 0;
+  a47=(a46*a09);
+  a45=(a45+a47);
+  a47=arg[1]? arg[1][24] : 0;
+  a48=(a47*a01);
+  a45=(a45+a48);
+  a48=arg[1]? arg[1][54] : 0;
+  a49=(a02*a48);
+  a50=arg[1]? arg[1][55] : 0;
+  a51=(a09*a50);
+  a49=(a49+a51);
+  a51=arg[1]? arg[1][56] : 0;
+  a52=(a01*a51);
+  a49=(a49+a52);
+  a52=(a45+a49);
+  a52=(a12*a52);
+  if (res[0]!=0) res[0][6]=a52;
+  a52=arg[1]? arg[1][7] : 0;
+  a53=(a52*a02);
+  a54=arg[1]? arg[1][16] : 0;
+  a55=(a54*a09);
+  a53=(a53+a55);
+  a55=arg[1]? arg[1][25] : 0;
+  a56=(a55*a01);
+  a53=(a53+a56);
+  a56=arg[1]? arg[1][63] : 0;
+  a57=(a02*a56);
+  a58=arg[1]? arg[1][64] : 0;
+  a59=(a09*a58);
+  a57=(a57+a59);
+  a59=arg[1]? arg[1][65] : 0;
+  a60=(a01*a59);
+  a57=(a57+a60);
+  a60=(a53+a57);
+  a60=(a12*a60);
+  if (res[0]!=0) res[0][7]=a60;
+  a60=arg[1]? arg[1][8] : 0;
+  a61=(a60*a02);
+  a62=arg[1]? arg[1][17] : 0;
+  a63=(a62*a09);
+  a61=(a61+a63);
+  a63=arg[1]? arg[1][26] : 0;
+  a64=(a63*a01);
+  a61=(a61+a64);
+  a64=arg[1]? arg[1][72] : 0;
+  a02=(a02*a64);
+  a65=arg[1]? arg[1][73] : 0;
+  a09=(a09*a65);
+  a02=(a02+a09);
+  a09=arg[1]? arg[1][74] : 0;
+  a01=(a01*a09);
+  a02=(a02+a01);
+  a01=(a61+a02);
+  a01=(a12*a01);
+  if (res[0]!=0) res[0][8]=a01;
+  a28=(a28+a25);
+  a28=(a12*a28);
+  if (res[0]!=0) res[0][9]=a28;
+  a28=(a23*a22);
+  a25=(a26*a24);
+  a28=(a28+a25);
+  a25=(a27*a21);
+  a28=(a28+a25);
+  if (res[0]!=0) res[0][10]=a28;
+  a28=(a07*a22);
+  a25=(a13*a24);
+  a28=(a28+a25);
+  a25=(a17*a21);
+  a28=(a28+a25);
+  a23=(a23*a00);
+  a26=(a26*a04);
+  a23=(a23+a26);
+  a27=(a27*a29);
+  a23=(a23+a27);
+  a27=(a28+a23);
+  a27=(a12*a27);
+  if (res[0]!=0) res[0][11]=a27;
+  a27=(a18*a22);
+  a26=(a20*a24);
+  a27=(a27+a26);
+  a26=(a19*a21);
+  a27=(a27+a26);
+  a26=(a22*a16);
+  a25=(a24*a03);
+  a26=(a26+a25);
+  a25=(a21*a06);
+  a26=(a26+a25);
+  a25=(a27+a26);
+  a25=(a12*a25);
+  if (res[0]!=0) res[0][12]=a25;
+  a25=(a05*a22);
+  a01=(a30*a24);
+  a25=(a25+a01);
+  a01=(a31*a21);
+  a25=(a25+a01);
+  a01=(a22*a32);
+  a66=(a24*a34);
+  a01=(a01+a66);
+  a66=(a21*a35);
+  a01=(a01+a66);
+  a66=(a25+a01);
+  a66=(a12*a66);
+  if (res[0]!=0) res[0][13]=a66;
+  a66=(a36*a22);
+  a67=(a38*a24);
+  a66=(a66+a67);
+  a67=(a39*a21);
+  a66=(a66+a67);
+  a67=(a22*a40);
+  a68=(a24*a42);
+  a67=(a67+a68);
+  a68=(a21*a43);
+  a67=(a67+a68);
+  a68=(a66+a67);
+  a68=(a12*a68);
+  if (res[0]!=0) res[0][14]=a68;
+  a68=(a44*a22);
+  a69=(a46*a24);
+  a68=(a68+a69);
+  a69=(a47*a21);
+  a68=(a68+a69);
+  a69=(a22*a48);
+  a70=(a24*a50);
+  a69=(a69+a70);
+  a70=(a21*a51);
+  a69=(a69+a70);
+  a70=(a68+a69);
+  a70=(a12*a70);
+  if (res[0]!=0) res[0][15]=a70;
+  a70=(a52*a22);
+  a71=(a54*a24);
+  a70=(a70+a71);
+  a71=(a55*a21);
+  a70=(a70+a71);
+  a71=(a22*a56);
+  a72=(a24*a58);
+  a71=(a71+a72);
+  a72=(a21*a59);
+  a71=(a71+a72);
+  a72=(a70+a71);
+  a72=(a12*a72);
+  if (res[0]!=0) res[0][16]=a72;
+  a72=(a60*a22);
+  a73=(a62*a24);
+  a72=(a72+a73);
+  a73=(a63*a21);
+  a72=(a72+a73);
+  a22=(a22*a64);
+  a24=(a24*a65);
+  a22=(a22+a24);
+  a21=(a21*a09);
+  a22=(a22+a21);
+  a21=(a72+a22);
+  a21=(a12*a21);
+  if (res[0]!=0) res[0][17]=a21;
+  a08=(a08+a11);
+  a08=(a12*a08);
+  if (res[0]!=0) res[0][18]=a08;
+  a23=(a23+a28);
+  a23=(a12*a23);
+  if (res[0]!=0) res[0][19]=a23;
+  a07=(a07*a00);
+  a13=(a13*a04);
+  a07=(a07+a13);
+  a17=(a17*a29);
+  a07=(a07+a17);
+  if (res[0]!=0) res[0][20]=a07;
+  a18=(a18*a00);
+  a20=(a20*a04);
+  a18=(a18+a20);
+  a19=(a19*a29);
+  a18=(a18+a19);
+  a16=(a00*a16);
+  a03=(a04*a03);
+  a16=(a16+a03);
+  a06=(a29*a06);
+  a16=(a16+a06);
+  a06=(a18+a16);
+  a06=(a12*a06);
+  if (res[0]!=0) res[0][21]=a06;
+  a05=(a05*a00);
+  a30=(a30*a04);
+  a05=(a05+a30);
+  a31=(a31*a29);
+  a05=(a05+a31);
+  a32=(a00*a32);
+  a34=(a04*a34);
+  a32=(a32+a34);
+  a35=(a29*a35);
+  a32=(a32+a35);
+  a35=(a05+a32);
+  a35=(a12*a35);
+  if (res[0]!=0) res[0][22]=a35;
+  a36=(a36*a00);
+  a38=(a38*a04);
+  a36=(a36+a38);
+  a39=(a39*a29);
+  a36=(a36+a39);
+  a40=(a00*a40);
+  a42=(a04*a42);
+  a40=(a40+a42);
+  a43=(a29*a43);
+  a40=(a40+a43);
+  a43=(a36+a40);
+  a43=(a12*a43);
+  if (res[0]!=0) res[0][23]=a43;
+  a44=(a44*a00);
+  a46=(a46*a04);
+  a44=(a44+a46);
+  a47=(a47*a29);
+  a44=(a44+a47);
+  a48=(a00*a48);
+  a50=(a04*a50);
+  a48=(a48+a50);
+  a51=(a29*a51);
+  a48=(a48+a51);
+  a51=(a44+a48);
+  a51=(a12*a51);
+  if (res[0]!=0) res[0][24]=a51;
+  a52=(a52*a00);
+  a54=(a54*a04);
+  a52=(a52+a54);
+  a55=(a55*a29);
+  a52=(a52+a55);
+  a56=(a00*a56);
+  a58=(a04*a58);
+  a56=(a56+a58);
+  a59=(a29*a59);
+  a56=(a56+a59);
+  a59=(a52+a56);
+  a59=(a12*a59);
+  if (res[0]!=0) res[0][25]=a59;
+  a60=(a60*a00);
+  a62=(a62*a04);
+  a60=(a60+a62);
+  a63=(a63*a29);
+  a60=(a60+a63);
+  a00=(a00*a64);
+  a04=(a04*a65);
+  a00=(a00+a04);
+  a29=(a29*a09);
+  a00=(a00+a29);
+  a29=(a60+a00);
+  a29=(a12*a29);
+  if (res[0]!=0) res[0][26]=a29;
+  a15=(a15+a14);
+  a15=(a12*a15);
+  if (res[0]!=0) res[0][27]=a15;
+  a26=(a26+a27);
+  a26=(a12*a26);
+  if (res[0]!=0) res[0][28]=a26;
+  a16=(a16+a18);
+  a16=(a12*a16);
+  if (res[0]!=0) res[0][29]=a16;
+  a16=arg[1]? arg[1][30] : 0;
+  if (res[0]!=0) res[0][30]=a16;
+  a16=arg[1]? arg[1][31] : 0;
+  a18=arg[1]? arg[1][39] : 0;
+  a26=(a16+a18);
+  a26=(a12*a26);
+  if (res[0]!=0) res[0][31]=a26;
+  a26=arg[1]? arg[1][32] : 0;
+  a27=arg[1]? arg[1][48] : 0;
+  a15=(a26+a27);
+  a15=(a12*a15);
+  if (res[0]!=0) res[0][32]=a15;
+  a15=arg[1]? arg[1][33] : 0;
+  a14=arg[1]? arg[1][57] : 0;
+  a29=(a15+a14);
+  a29=(a12*a29);
+  if (res[0]!=0) res[0][33]=a29;
+  a29=arg[1]? arg[1][34] : 0;
+  a09=arg[1]? arg[1][66] : 0;
+  a04=(a29+a09);
+  a04=(a12*a04);
+  if (res[0]!=0) res[0][34]=a04;
+  a04=arg[1]? arg[1][35] : 0;
+  a65=arg[1]? arg[1][75] : 0;
+  a64=(a04+a65);
+  a64=(a12*a64);
+  if (res[0]!=0) res[0][35]=a64;
+  a33=(a33+a10);
+  a33=(a12*a33);
+  if (res[0]!=0) res[0][36]=a33;
+  a01=(a01+a25);
+  a01=(a12*a01);
+  if (res[0]!=0) res[0][37]=a01;
+  a32=(a32+a05);
+  a32=(a12*a32);
+  if (res[0]!=0) res[0][38]=a32;
+  a18=(a18+a16);
+  a18=(a12*a18);
+  if (res[0]!=0) res[0][39]=a18;
+  a18=arg[1]? arg[1][40] : 0;
+  if (res[0]!=0) res[0][40]=a18;
+  a18=arg[1]? arg[1][41] : 0;
+  a16=arg[1]? arg[1][49] : 0;
+  a32=(a18+a16);
+  a32=(a12*a32);
+  if (res[0]!=0) res[0][41]=a32;
+  a32=arg[1]? arg[1][42] : 0;
+  a05=arg[1]? arg[1][58] : 0;
+  a01=(a32+a05);
+  a01=(a12*a01);
+  if (res[0]!=0) res[0][42]=a01;
+  a01=arg[1]? arg[1][43] : 0;
+  a25=arg[1]? arg[1][67] : 0;
+  a33=(a01+a25);
+  a33=(a12*a33);
+  if (res[0]!=0) res[0][43]=a33;
+  a33=arg[1]? arg[1][44] : 0;
+  a10=arg[1]? arg[1][76] : 0;
+  a64=(a33+a10);
+  a64=(a12*a64);
+  if (res[0]!=0) res[0][44]=a64;
+  a41=(a41+a37);
+  a41=(a12*a41);
+  if (res[0]!=0) res[0][45]=a41;
+  a67=(a67+a66);
+  a67=(a12*a67);
+  if (res[0]!=0) res[0][46]=a67;
+  a40=(a40+a36);
+  a40=(a12*a40);
+  if (res[0]!=0) res[0][47]=a40;
+  a27=(a27+a26);
+  a27=(a12*a27);
+  if (res[0]!=0) res[0][48]=a27;
+  a16=(a16+a18);
+  a16=(a12*a16);
+  if (res[0]!=0) res[0][49]=a16;
+  a16=arg[1]? arg[1][50] : 0;
+  if (res[0]!=0) res[0][50]=a16;
+  a16=arg[1]? arg[1][51] : 0;
+  a18=arg[1]? arg[1][59] : 0;
+  a27=(a16+a18);
+  a27=(a12*a27);
+  if (res[0]!=0) res[0][51]=a27;
+  a27=arg[1]? arg[1][52] : 0;
+  a26=arg[1]? arg[1][68] : 0;
+  a40=(a27+a26);
+  a40=(a12*a40);
+  if (res[0]!=0) res[0][52]=a40;
+  a40=arg[1]? arg[1][53] : 0;
+  a36=arg[1]? arg[1][77] : 0;
+  a67=(a40+a36);
+  a67=(a12*a67);
+  if (res[0]!=0) res[0][53]=a67;
+  a49=(a49+a45);
+  a49=(a12*a49);
+  if (res[0]!=0) res[0][54]=a49;
+  a69=(a69+a68);
+  a69=(a12*a69);
+  if (res[0]!=0) res[0][55]=a69;
+  a48=(a48+a44);
+  a48=(a12*a48);
+  if (res[0]!=0) res[0][56]=a48;
+  a14=(a14+a15);
+  a14=(a12*a14);
+  if (res[0]!=0) res[0][57]=a14;
+  a05=(a05+a32);
+  a05=(a12*a05);
+  if (res[0]!=0) res[0][58]=a05;
+  a18=(a18+a16);
+  a18=(a12*a18);
+  if (res[0]!=0) res[0][59]=a18;
+  a18=arg[1]? arg[1][60] : 0;
+  if (res[0]!=0) res[0][60]=a18;
+  a18=arg[1]? arg[1][61] : 0;
+  a16=arg[1]? arg[1][69] : 0;
+  a05=(a18+a16);
+  a05=(a12*a05);
+  if (res[0]!=0) res[0][61]=a05;
+  a05=arg[1]? arg[1][62] : 0;
+  a32=arg[1]? arg[1][78] : 0;
+  a14=(a05+a32);
+  a14=(a12*a14);
+  if (res[0]!=0) res[0][62]=a14;
+  a57=(a57+a53);
+  a57=(a12*a57);
+  if (res[0]!=0) res[0][63]=a57;
+  a71=(a71+a70);
+  a71=(a12*a71);
+  if (res[0]!=0) res[0][64]=a71;
+  a56=(a56+a52);
+  a56=(a12*a56);
+  if (res[0]!=0) res[0][65]=a56;
+  a09=(a09+a29);
+  a09=(a12*a09);
+  if (res[0]!=0) res[0][66]=a09;
+  a25=(a25+a01);
+  a25=(a12*a25);
+  if (res[0]!=0) res[0][67]=a25;
+  a26=(a26+a27);
+  a26=(a12*a26);
+  if (res[0]!=0) res[0][68]=a26;
+  a16=(a16+a18);
+  a16=(a12*a16);
+  if (res[0]!=0) res[0][69]=a16;
+  a16=arg[1]? arg[1][70] : 0;
+  if (res[0]!=0) res[0][70]=a16;
+  a16=arg[1]? arg[1][71] : 0;
+  a18=arg[1]? arg[1][79] : 0;
+  a26=(a16+a18);
+  a26=(a12*a26);
+  if (res[0]!=0) res[0][71]=a26;
+  a02=(a02+a61);
+  a02=(a12*a02);
+  if (res[0]!=0) res[0][72]=a02;
+  a22=(a22+a72);
+  a22=(a12*a22);
+  if (res[0]!=0) res[0][73]=a22;
+  a00=(a00+a60);
+  a00=(a12*a00);
+  if (res[0]!=0) res[0][74]=a00;
+  a65=(a65+a04);
+  a65=(a12*a65);
+  if (res[0]!=0) res[0][75]=a65;
+  a10=(a10+a33);
+  a10=(a12*a10);
+  if (res[0]!=0) res[0][76]=a10;
+  a36=(a36+a40);
+  a36=(a12*a36);
+  if (res[0]!=0) res[0][77]=a36;
+  a32=(a32+a05);
+  a32=(a12*a32);
+  if (res[0]!=0) res[0][78]=a32;
+  a18=(a18+a16);
+  a12=(a12*a18);
+  if (res[0]!=0) res[0][79]=a12;
+  a12=arg[1]? arg[1][80] : 0;
+  if (res[0]!=0) res[0][80]=a12;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_mrp_shadow_covariance_9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f7(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_mrp_shadow_covariance_9_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_mrp_shadow_covariance_9_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_mrp_shadow_covariance_9_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void mrpquad_mrp_shadow_covariance_9_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int mrpquad_mrp_shadow_covariance_9_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int mrpquad_mrp_shadow_covariance_9_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real mrpquad_mrp_shadow_covariance_9_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* mrpquad_mrp_shadow_covariance_9_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "sigma";
+    case 1: return "P";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* mrpquad_mrp_shadow_covariance_9_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "P_s";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_mrp_shadow_covariance_9_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_mrp_shadow_covariance_9_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_mrp_shadow_covariance_9_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int mrpquad_mrp_shadow_covariance_9_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* mrpquad_mrp_relative:(sigma[3],sigma_c[3])->(sigma_e[3]) */
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=1.;
@@ -1420,7 +2122,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mrpquad_mrp_relative(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mrpquad_mrp_relative_checkout(void) {
@@ -1493,7 +2195,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_mrp_relative_work_bytes(casadi_int *sz_arg, cas
 }
 
 /* mrpquad_mrp_from_thrust:(u[3])->(sigma_d[3]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=1.0000000000000000e-300;
   a1=5.0000000000000000e-01;
@@ -1547,7 +2249,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mrpquad_mrp_from_thrust(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mrpquad_mrp_from_thrust_checkout(void) {
@@ -1618,7 +2320,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_mrp_from_thrust_work_bytes(casadi_int *sz_arg, 
 }
 
 /* mrpquad_mrp_tilt:(sigma[3])->(tilt) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=8.;
   a1=arg[0]? arg[0][1] : 0;
@@ -1660,7 +2362,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mrpquad_mrp_tilt(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mrpquad_mrp_tilt_checkout(void) {
@@ -1709,7 +2411,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_mrp_tilt_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* mrpquad_mrp_tilt_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     default: return 0;
   }
 }

@@ -143,6 +143,24 @@ int mrpquad_mrp_shadow_covariance_work_bytes(casadi_int *sz_arg, casadi_int* sz_
 #define mrpquad_mrp_shadow_covariance_SZ_RES 1
 #define mrpquad_mrp_shadow_covariance_SZ_IW 0
 #define mrpquad_mrp_shadow_covariance_SZ_W 0
+int mrpquad_mrp_shadow_covariance_9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+int mrpquad_mrp_shadow_covariance_9_checkout(void);
+void mrpquad_mrp_shadow_covariance_9_release(int mem);
+void mrpquad_mrp_shadow_covariance_9_incref(void);
+void mrpquad_mrp_shadow_covariance_9_decref(void);
+casadi_int mrpquad_mrp_shadow_covariance_9_n_in(void);
+casadi_int mrpquad_mrp_shadow_covariance_9_n_out(void);
+casadi_real mrpquad_mrp_shadow_covariance_9_default_in(casadi_int i);
+const char* mrpquad_mrp_shadow_covariance_9_name_in(casadi_int i);
+const char* mrpquad_mrp_shadow_covariance_9_name_out(casadi_int i);
+const casadi_int* mrpquad_mrp_shadow_covariance_9_sparsity_in(casadi_int i);
+const casadi_int* mrpquad_mrp_shadow_covariance_9_sparsity_out(casadi_int i);
+int mrpquad_mrp_shadow_covariance_9_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+int mrpquad_mrp_shadow_covariance_9_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+#define mrpquad_mrp_shadow_covariance_9_SZ_ARG 2
+#define mrpquad_mrp_shadow_covariance_9_SZ_RES 1
+#define mrpquad_mrp_shadow_covariance_9_SZ_IW 0
+#define mrpquad_mrp_shadow_covariance_9_SZ_W 0
 int mrpquad_mrp_relative(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 int mrpquad_mrp_relative_checkout(void);
 void mrpquad_mrp_relative_release(int mem);

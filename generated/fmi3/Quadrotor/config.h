@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_INSTANTIATION_TOKEN "{7c58a908-e5f2-51e2-a75f-086a66f917a0}"
+#define MODEL_INSTANTIATION_TOKEN "{fb5d485f-3c6e-593b-b2f7-d025eec5d692}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX Quadrotor_fmi3_
@@ -30,13 +30,13 @@
 /* sizes of the instance's arrays */
 #define MODEL_NX 16
 #define MODEL_NU 21
-#define MODEL_NP 56
-#define MODEL_NY 19
+#define MODEL_NP 57
+#define MODEL_NY 22
 #define MODEL_NZ 24
 #define MODEL_NHOLD 10
 /* entries of the tables by value reference (tables.h) */
-#define N_REAL_VARS 101
-#define N_INT_VARS 101
+#define N_REAL_VARS 104
+#define N_INT_VARS 104
 /* communication step assumed for outputs read before the first fmi3DoStep */
 #define DEFAULT_STEP 0.001
 
@@ -90,20 +90,21 @@ typedef enum {
 #define P_GYRO_BIAS 39
 #define P_ATTITUDE_LATENCY 40
 #define P_EKF_GYRO_BIAS 41
-#define P_EKF_P0_BIAS_STD 42
-#define P_CONTROLLER_VARIANT 43
-#define P_ATT_BANDWIDTH 44
-#define P_ATT_DAMPING 45
-#define P_FLIP_BRAKING 46
-#define P_FLIP_TILT_GAIN 47
-#define P_FLIP_RATE_GAIN 48
-#define P_FLIP_LEAD_TIME 49
-#define P_FLIP_THRUST_GAIN 50
-#define P_LAG_RESPONSE_TIME 51
-#define P_FLIP_LAG_LEAD 52
-#define P_HANDOVER_TILT 53
-#define P_HANDOVER_RATE 54
-#define P_HANDOVER_VZ 55
+#define P_EKF_LATENCY_COMPENSATION 42
+#define P_EKF_P0_BIAS_STD 43
+#define P_CONTROLLER_VARIANT 44
+#define P_ATT_BANDWIDTH 45
+#define P_ATT_DAMPING 46
+#define P_FLIP_BRAKING 47
+#define P_FLIP_TILT_GAIN 48
+#define P_FLIP_RATE_GAIN 49
+#define P_FLIP_LEAD_TIME 50
+#define P_FLIP_THRUST_GAIN 51
+#define P_LAG_RESPONSE_TIME 52
+#define P_FLIP_LAG_LEAD 53
+#define P_HANDOVER_TILT 54
+#define P_HANDOVER_RATE 55
+#define P_HANDOVER_VZ 56
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1

@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_INSTANTIATION_TOKEN "{ce86e6ab-63b7-500a-a0cf-5c640ed0b11a}"
+#define MODEL_INSTANTIATION_TOKEN "{b7894d26-395f-5c90-bc94-c77dc22c7705}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX QuadrotorPlant_fmi3_
@@ -30,7 +30,7 @@
 /* sizes of the instance's arrays */
 #define MODEL_NX 16
 #define MODEL_NU 10
-#define MODEL_NP 56
+#define MODEL_NP 57
 #define MODEL_NY 0
 #define MODEL_NZ 0
 #define MODEL_NHOLD 0
@@ -91,20 +91,21 @@ typedef enum {
 #define P_GYRO_BIAS 39
 #define P_ATTITUDE_LATENCY 40
 #define P_EKF_GYRO_BIAS 41
-#define P_EKF_P0_BIAS_STD 42
-#define P_CONTROLLER_VARIANT 43
-#define P_ATT_BANDWIDTH 44
-#define P_ATT_DAMPING 45
-#define P_FLIP_BRAKING 46
-#define P_FLIP_TILT_GAIN 47
-#define P_FLIP_RATE_GAIN 48
-#define P_FLIP_LEAD_TIME 49
-#define P_FLIP_THRUST_GAIN 50
-#define P_LAG_RESPONSE_TIME 51
-#define P_FLIP_LAG_LEAD 52
-#define P_HANDOVER_TILT 53
-#define P_HANDOVER_RATE 54
-#define P_HANDOVER_VZ 55
+#define P_EKF_LATENCY_COMPENSATION 42
+#define P_EKF_P0_BIAS_STD 43
+#define P_CONTROLLER_VARIANT 44
+#define P_ATT_BANDWIDTH 45
+#define P_ATT_DAMPING 46
+#define P_FLIP_BRAKING 47
+#define P_FLIP_TILT_GAIN 48
+#define P_FLIP_RATE_GAIN 49
+#define P_FLIP_LEAD_TIME 50
+#define P_FLIP_THRUST_GAIN 51
+#define P_LAG_RESPONSE_TIME 52
+#define P_FLIP_LAG_LEAD 53
+#define P_HANDOVER_TILT 54
+#define P_HANDOVER_RATE 55
+#define P_HANDOVER_VZ 56
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1

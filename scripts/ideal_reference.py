@@ -25,7 +25,9 @@ FMUs' variable names (the names contract of the README, "The FMUs"):
   states and inputs;
 * ``variant0``, ``variant1``: Quadrotor, the paper's flight (figure-8, the paper's
   wind) for 3 s at 1 kHz with the true attitude, motors limited, flown by the
-  paper's law (``controller_variant = 0``) and by the limits-aware variant (1).
+  paper's law (``controller_variant = 0``) and by the limits-aware variant (1);
+* ``ekf_flight``: the ``limited`` scenario for 3 s with the sensors and the MRP-EKF
+  in the loop (``sim.flight.fly``, seed 0): the states and the estimate.
 """
 from __future__ import annotations
 
@@ -156,6 +158,15 @@ def run_quadrotor(path, variant: int) -> np.ndarray:
     return np.array(rows)
 
 
+def run_ekf_flight() -> np.ndarray:
+    """The ``limited`` scenario with the sensors and the MRP-EKF in the loop (seed 0),
+    3 s: every plant state and the estimate inputs at every communication point."""
+    from mrpquad.sim import flight, scenarios
+    log = flight.fly(scenarios.get("limited"), duration=3.0, seed=0)
+    names = STATE_NAMES + [f"sigma_hat_{i}" for i in "123"] + [f"omega_hat_{i}" for i in "123"]
+    return np.column_stack([log.column(n) for n in names])
+
+
 def main() -> None:
     from mrpquad import codegen
     from mrpquad.codegen import build
@@ -169,7 +180,7 @@ def main() -> None:
     me_points, me_der = run_plant_me(plant)
     data = {"plant_cs": run_plant_cs(plant), "plant_me_points": me_points,
             "plant_me_der": me_der, "variant0": run_quadrotor(quad, 0),
-            "variant1": run_quadrotor(quad, 1)}
+            "variant1": run_quadrotor(quad, 1), "ekf_flight": run_ekf_flight()}
     meta = {"commit": commit, "platform": platform.platform(), "machine": platform.machine(),
             "compiler": repr(build.flags_fingerprint())}
     # the trajectories by their SHA-256 (bit for bit) and every SUBSAMPLE-th row (to say

@@ -59,13 +59,15 @@ def _reference_script():
 # ============================================================ defaults: the ideal vehicle
 def test_defaults_fly_the_ideal_vehicle_bit_for_bit(plant_fmu, quadrotor_fmu, record_property):
     """The FMUs of the checkout fly the recorded runs of the FMUs from before the
-    realistic vehicle (the plant in CS and ME, the paper's flight with either law)
-    to the last bit: the new states and terms are exactly inert at their defaults."""
+    realistic vehicle (the plant in CS and ME, the paper's flight with either law,
+    and with the sensors and the EKF in the loop) to the last bit: the new states
+    and terms are exactly inert at their defaults."""
     ref = np.load(PACKAGE_ROOT / "tests" / "data" / "ideal_vehicle.npz")
     script = _reference_script()
     runs = {"plant_cs": lambda: script.run_plant_cs(plant_fmu.path),
             "variant0": lambda: script.run_quadrotor(quadrotor_fmu.path, 0),
-            "variant1": lambda: script.run_quadrotor(quadrotor_fmu.path, 1)}
+            "variant1": lambda: script.run_quadrotor(quadrotor_fmu.path, 1),
+            "ekf_flight": script.run_ekf_flight}
     for name, run in runs.items():
         states = run()
         rows = ref[f"{name}_rows"]

@@ -235,12 +235,19 @@ def step(xc, x, est, ref, P: Symbols, h):
     f_flip, tau_flip, _, _ = variant.flip_command(sigma, omega, v[2], P, alpha_act)
     ready = variant.handover_ready(sigma, omega, v[2], P)
     active_v = variant.recovery_active(xs.recovery_latch, initialised, phi, ready, P)
-    F_v = variant.allocate_priority(ca.if_else(active_v, f_flip, f_B),
-                                    ca.if_else(active_v, tau_flip, inner_v.tau), P)
+    f_v = ca.if_else(active_v, f_flip, f_B)
+    tau_v = ca.if_else(active_v, tau_flip, inner_v.tau)
+    # with motor lag: the flip's wrench allocated in [0, F_max] and each motor driven
+    # there as fast as the lag allows; the nominal law's allocated in the box of the
+    # thrusts the motors can reach (model/variant.py)
+    F_box = variant.allocate_priority(f_v, tau_v, P)
+    F_lag = ca.if_else(active_v, variant.lag_compensated(F_box, xs.F_hat, P),
+                       variant.allocate_lagged(f_v, tau_v, xs.F_hat, P))
+    F_v = ca.if_else(plant.has_motor_lag(P), F_lag, F_box)
 
     use_v = P.controller_variant > 0.5
     active = ca.if_else(use_v, active_v, active_paper)
-    F = ca.if_else(use_v, variant.lag_compensated(F_v, xs.F_hat, P), F_paper)
+    F = ca.if_else(use_v, F_v, F_paper)
     F_cmd = plant.limit_motors(F, P)
     f_B_app, tau_app = plant.wrench(F_cmd, P)
 

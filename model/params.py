@@ -402,16 +402,32 @@ PARAMS: tuple[Param, ...] = (
     # slower than 0.2 m/s (the bounded outer loop, at most lambda_1 + lambda_2 =
     # 5 m/s2 up, stops it within 4 mm).
     # Motor lag (issue 11): the variant's motor model is tau_motor itself (the table's
-    # vehicle parameters are the model the controller uses, as m and J_i are).
+    # vehicle parameters are the model the controller uses, as m and J_i are).  The
+    # nominal law allocates in the box of the thrusts the motors reach within
+    # lag_response_time and its commands bring the predicted thrust there in that time
+    # (gain 1 / (1 - exp(-lag_response_time / tau_motor)), ~10 for 50 ms); the flip
+    # drives each motor to its allocated thrust on that horizon.  Measured (realistic
+    # vehicle of the SO(3) target, 500 starts, h = 1 ms): 100 % with 5 / 10 / 20 ms,
+    # worst height lost 0.628 / 0.631 / 0.635 m, 99th percentile 0.475 / 0.475 / 0.476
+    # m; allocating the flip in the reachable box too fails 20 % of the starts with
+    # 5 ms (the flip then limit-cycles).  The paper's start with 30 / 50 / 80 ms of lag
+    # loses 0.346 / 0.369 / 0.421 m with 5 ms and 10 ms.
     Param("lag_response_time", 0.005, "s",
-          "variant: time constant with which the lag-compensated motor commands bring the "
-          "predicted thrust to the allocated one (gain tau_motor / lag_response_time, at "
-          "least 1); no effect without motor lag",
+          "variant: horizon of the lag-aware allocation: the thrusts the motors can "
+          "reach within it bound the nominal law's allocation, and the commands bring "
+          "the predicted thrust to the allocated one in that time; no effect without "
+          "motor lag",
           "controller", "project choice (issue 11): see model/params.py", lower=0.0,
           upper=1.0, lower_open=True),
+    # The lead of the flip: its rate loop acts on the state flip_lag_lead tau_motor
+    # ahead.  From the paper's start with 30 / 50 / 80 ms of lag: 0.379 / 0.428 / 0.475 m
+    # lost with 0.5, 0.346 / 0.369 / 0.421 m with 1, 0.330 / 0.368 / 0.468 m with 1.5,
+    # 0.327 / 0.404 / 0.654 m with 2 (upright at 0.22 - 0.73 s); without the lead the
+    # flip limit-cycles and loses 0.55 m (30 ms) and 4.6 m (50 ms): 1, the motor time
+    # constant itself.
     Param("flip_lag_lead", 1.0, "1",
-          "variant: the flip's braking curve and thrust look ahead by flip_lag_lead "
-          "tau_motor (the motors' lag); 0: no lead",
+          "variant: the flip's rate loop acts on the state flip_lag_lead tau_motor ahead "
+          "(the motors' lag), and its thrust on the tilt that far ahead; 0: no lead",
           "controller", "project choice (issue 11): see model/params.py", lower=0.0,
           upper=10.0),
     Param("handover_tilt", 5.0, "deg",

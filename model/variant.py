@@ -256,9 +256,18 @@ def flip_command(sigma, omega, v_z, P: Symbols, alpha_act=None):
 def handover_ready(sigma, omega, v_z, P: Symbols):
     """1 when the nominal law may take over from the flip: tilt below
     ``handover_tilt`` (deg), roll/pitch rate ``|(omega_1, omega_2)|`` below
-    ``handover_rate`` and the fall arrested, ``v_z > -handover_vz``."""
+    ``handover_rate`` and the fall arrested, ``v_z > -handover_vz``.
+
+    With motor lag the yaw rate must be below ``handover_rate`` too (the whole
+    ``|omega|``): the nominal law brakes a yaw rate with a yaw torque far beyond
+    what the motors give (0.24 N m), the allocation then alternates pairs of motors
+    between their limits, and through the lag those pairs' thrusts disturb roll and
+    pitch, which the saturated nominal loop overshoots (handed over at 3.8 rad/s of
+    yaw with 50 ms of lag, a start swung out to 72 deg and lost 0.52 m); the flip's
+    rate loop damps the yaw with the lead."""
     upright = mrp.tilt_deg(sigma) < P.handover_tilt
-    slow = ca.norm_2(omega[0:2]) < P.handover_rate
+    rate = ca.if_else(plant.has_motor_lag(P), ca.norm_2(omega), ca.norm_2(omega[0:2]))
+    slow = rate < P.handover_rate
     not_falling = v_z > -P.handover_vz
     return ca.logic_and(ca.logic_and(upright, slow), not_falling)
 
@@ -269,9 +278,15 @@ def recovery_active(latch, initialised, phi_deg, ready, P: Symbols):
     It starts where the paper's recovery starts (on the first step of the
     flight, ``initialised = 0``, with ``use_recovery = 1`` and ``phi >
     cone_angle``) and then runs, latched, until :func:`handover_ready`; never
-    again after that.  A start inside the cone never flips.
+    again after that.  Without motor lag a start inside the cone never flips.
+    With lag (``tau_motor > 0``) every start that the nominal law could not take
+    over (not :func:`handover_ready`: tilted, turning or falling) flips too: the
+    nominal attitude loop is designed for a quick actuator and, saturated with a
+    lagged one, overshoots (from 28 deg at 2.6 rad/s with 50 ms of lag it swung
+    through 94 deg and lost 0.88 m), while the flip leads its braking by the lag.
     """
-    start = phi_deg > P.cone_angle
+    start = ca.logic_or(phi_deg > P.cone_angle,
+                        ca.logic_and(plant.has_motor_lag(P), ca.logic_not(ready)))
     go_on = ca.logic_not(ready)
     return ca.logic_and(ca.logic_and(latch > 0.5, P.use_recovery > 0.5),
                         ca.if_else(initialised > 0.5, go_on, start))
@@ -280,21 +295,97 @@ def recovery_active(latch, initialised, phi_deg, ready, P: Symbols):
 # --------------------------------------------------------------------------
 # motor lag (issue 11)
 # --------------------------------------------------------------------------
-def lag_compensated(F_des, F_hat, P: Symbols):
-    """Motor commands that bring the predicted thrust ``F_hat`` to ``F_des``, N.
+def reachable_box(F_hat, P: Symbols):
+    """``(lo, hi, a)``: the thrusts each motor can reach ``lag_response_time`` from now,
+    N, and ``a = exp(-lag_response_time / tau_motor)``.
 
-    A motor follows its command ``F`` as ``dF_act/dt = (F - F_act) / tau_motor``.
-    The variant asks that its predicted thrust approach ``F_des`` with the time
-    constant ``lag_response_time`` instead, ``dF_act/dt = (F_des - F_act) /
-    lag_response_time``, which needs ``F = F_hat + k (F_des - F_hat)`` with ``k =
-    tau_motor / lag_response_time``, never less than 1 (never slower than the
-    motor itself).  The motor limits (applied after this by the caller) cut ``F``
-    where the motors cannot do it, so in a large manoeuvre the command is the
-    limit and the thrust moves at the motors' own pace.  The gain is the
-    continuous-time one: the command does not depend on the length of the coming
-    step, which the FMU does not know when it evaluates its outputs (a deadbeat
-    ``1 / (1 - exp(-h / tau_motor))`` would).  Without lag (``tau_motor = 0``) the
-    result is ``F_des``, exactly.
+    From the thrust ``F_hat`` (the controller's motor model) a command held at 0
+    reaches ``a F_hat``, one held at ``F_max`` reaches ``a F_hat + (1 - a) F_max``
+    (:func:`model.plant.motor_thrust`); everything between is reachable.  The horizon
+    is ``lag_response_time``, not the coming step: the FMU evaluates its outputs
+    before it knows the step's length.
     """
-    k = ca.fmax(1, P.tau_motor / P.lag_response_time)
-    return ca.if_else(plant.has_motor_lag(P), F_hat + k * (F_des - F_hat), F_des)
+    a = plant.motor_decay(P.lag_response_time, P)
+    lo = a * F_hat
+    return lo, lo + (1 - a) * plant.max_motor_thrust(P), a
+
+
+def allocate_priority_in(f_B, tau, lo, hi, P: Symbols):
+    """Motor thrusts for the wrench ``[f_B, tau]`` inside the box ``lo_i <= F_i <=
+    hi_i`` (per motor), in the priority order of :func:`allocate_priority`, N.
+
+    With ``p = u_0 + u_3``, ``q = u_0 - u_3``, ``A = u_1 + u_2``, ``B = u_1 - u_2`` the
+    motors are ``F_1 = p + A``, ``F_3 = p - A``, ``F_2 = q + B``, ``F_4 = q - B``, so
+    the roll/pitch torque ``(A, B)`` is feasible exactly in the rectangle ``A in
+    [(lo_1 - hi_3)/2, (hi_1 - lo_3)/2]``, ``B in [(lo_2 - hi_4)/2, (hi_2 - lo_4)/2]``:
+
+    1. roll/pitch: a request outside the rectangle is moved from the rectangle's
+       centre towards it up to the edge (the direction of the requested change kept;
+       for the box ``[0, F_max]^4`` the centre is 0 and this is
+       :func:`allocate_priority`'s scaling);
+    2. thrust: with ``p in [max(lo_1 - A, lo_3 + A), min(hi_1 - A, hi_3 + A)]`` and
+       ``q`` likewise, ``u_0 = (p + q)/2`` is clamped to ``[(p_lo + q_lo)/2, (p_hi +
+       q_hi)/2]``;
+    3. yaw: ``u_3`` is clamped to ``[max(p_lo - u_0, u_0 - q_hi), min(p_hi - u_0, u_0
+       - q_lo)]``.
+
+    Each stage keeps the earlier ones feasible; a request inside the box is returned
+    as ``M^-1 w`` (:func:`model.plant.allocate`).
+    """
+    plain = plant.allocate(f_B, tau, P)
+    inside = ca.logic_and(ca.mmin(plain - lo) >= 0, ca.mmax(plain - hi) <= 0)
+    u0_req = f_B / 4
+    u1 = tau[0] / (4 * P.d)
+    u2 = tau[1] / (4 * P.d)
+    u3_req = ca.if_else(P.c > 0, tau[2] / (4 * ca.fmax(P.c, mrp.TINY)), 0)
+    A_r, B_r = u1 + u2, u1 - u2
+    A_lo, A_hi = (lo[0] - hi[2]) / 2, (hi[0] - lo[2]) / 2
+    B_lo, B_hi = (lo[1] - hi[3]) / 2, (hi[1] - lo[3]) / 2
+    A_c, B_c = (A_lo + A_hi) / 2, (B_lo + B_hi) / 2
+    dA, dB = A_r - A_c, B_r - B_c
+    s = ca.fmin(1, ca.fmin((A_hi - A_c) / ca.fmax(ca.fabs(dA), mrp.TINY),
+                           (B_hi - B_c) / ca.fmax(ca.fabs(dB), mrp.TINY)))
+    A, B = A_c + s * dA, B_c + s * dB
+    p_lo, p_hi = ca.fmax(lo[0] - A, lo[2] + A), ca.fmin(hi[0] - A, hi[2] + A)
+    q_lo, q_hi = ca.fmax(lo[1] - B, lo[3] + B), ca.fmin(hi[1] - B, hi[3] + B)
+    u0 = _clamp(u0_req, (p_lo + q_lo) / 2, (p_hi + q_hi) / 2)
+    u3 = _clamp(u3_req, ca.fmax(p_lo - u0, u0 - q_hi), ca.fmin(p_hi - u0, u0 - q_lo))
+    p, q = u0 + u3, u0 - u3
+    F = ca.vertcat(p + A, q + B, p - A, q - B)
+    return ca.if_else(inside, plain, F)
+
+
+def lag_compensated(F_des, F_hat, P: Symbols):
+    """Motor commands that bring each motor's predicted thrust from ``F_hat`` to
+    ``F_des`` within ``lag_response_time``, each on its own, N: ``F = (F_des - a
+    F_hat) / (1 - a)`` (:func:`reachable_box`), i.e. ``F_hat + k (F_des - F_hat)``
+    with ``k = 1 / (1 - a) ~ tau_motor / lag_response_time >= 1``; the motor limits
+    (applied by the caller) cut it where the motor cannot, and the thrust then
+    moves at the motor's own pace.  Without lag the result is ``F_des``, exactly.
+    """
+    _, _, a = reachable_box(F_hat, P)
+    return ca.if_else(plant.has_motor_lag(P), (F_des - a * F_hat) / ca.fmax(1 - a, mrp.TINY),
+                      F_des)
+
+
+def allocate_lagged(f_B, tau, F_hat, P: Symbols):
+    """The variant's motor commands with motor lag, N: "allocate with the thrust the
+    motors can reach".
+
+    The wrench is allocated in the priority order inside the box of the thrusts the
+    motors can reach within ``lag_response_time`` (:func:`reachable_box`,
+    :func:`allocate_priority_in`), so that the torque the motors will give keeps its
+    priority over the thrust and the yaw while they are on their way (allocating in
+    ``[0, F_max]`` and letting the lag follow would let lagging pairs of motors give
+    roll/pitch torques nobody asked for); the command is the one that brings the
+    predicted thrust there in that time, ``F = (F_target - a F_hat) / (1 - a)`` (in
+    ``[0, F_max]`` by construction).  Far from the target the command is a motor
+    limit and the thrust moves at the motors' own pace; near it the predicted thrust
+    approaches it with the time constant ``lag_response_time`` rather than
+    ``tau_motor`` (gain ``1 / (1 - a) ~ tau_motor / lag_response_time``).  With
+    ``use_motor_limits = 0`` there is no box and only the lag is compensated.
+    """
+    lo, hi, a = reachable_box(F_hat, P)
+    target = ca.if_else(P.use_motor_limits > 0.5, allocate_priority_in(f_B, tau, lo, hi, P),
+                        plant.allocate(f_B, tau, P))
+    return (target - a * F_hat) / ca.fmax(1 - a, mrp.TINY)

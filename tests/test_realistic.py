@@ -312,3 +312,133 @@ def test_tracking_targets_with_motor_lag(record_property):
         m = metrics.compute(_paper_start(tau, 20.0))
         record_property(f"tracking_rms tau={tau}", m["tracking_rms"])
         assert m["tracking_rms"] <= 0.01, tau
+
+
+def test_robustness_over_so3_on_the_realistic_vehicle(record_property):
+    """The SO(3) study (``mrpquad robustness``'s code path) on the realistic vehicle
+    of the issue's SO(3) target, small: the special starts (inverted at rest about x, y
+    and the diagonal, level, the paper's spinning start, inverted spinning about body z)
+    and 6 random ones, 15 s, motors limited and idle: every start recovers, none gives
+    NaN (the 500-start figures are in the README)."""
+    from mrpquad.sim import robustness
+    out = robustness.study(n=12, seed=3, duration=15.0,
+                           params={**VEHICLE, "controller_variant": 1, "use_motor_limits": 1},
+                           workers=1)
+    s = robustness.summarize(out)
+    record_property("worst height lost", s["worst_height_lost"])
+    assert s["success_rate"] == 1.0, [o.reason for o in out if not o.success]
+    assert not s["any_nan"]
+    assert s["worst_height_lost"] < 0.7
+
+
+# ============================================================ the lag-aware allocation
+def _alloc_in():
+    import casadi as ca
+    from mrpquad.model import variant
+    from mrpquad.model.symbols import symbols
+    P = symbols()
+    f, tau, lo, hi = ca.SX.sym("f"), ca.SX.sym("tau", 3), ca.SX.sym("lo", 4), ca.SX.sym("hi", 4)
+    return ca.Function("alloc_in", [f, tau, lo, hi, P.p],
+                       [variant.allocate_priority_in(f, tau, lo, hi, P),
+                        variant.allocate_priority(f, tau, P)])
+
+
+def _lp_in_box(w, lo, hi, d, c):
+    """The priority order by three LPs (SciPy's HiGHS) on a mixer built here from the
+    motor positions (Eq 66): the largest step ``s in [0, 1]`` from the rectangle's
+    centre towards the requested roll/pitch torque, then the thrust nearest to the
+    request, then the yaw torque nearest to it, motors in ``[lo, hi]``."""
+    from scipy.optimize import linprog
+    M = np.vstack([np.ones(4), d * np.array([1, 1, -1, -1.0]), d * np.array([1, -1, -1, 1.0]),
+                   c * np.array([1, -1, 1, -1.0])])
+    Minv = np.linalg.inv(M)
+    A_lo, A_hi = (lo[0] - hi[2]) / 2, (hi[0] - lo[2]) / 2
+    B_lo, B_hi = (lo[1] - hi[3]) / 2, (hi[1] - lo[3]) / 2
+    ctr = np.array([(A_lo + A_hi) / 2, (B_lo + B_hi) / 2])
+
+    def torque(AB):   # (A, B) -> (tau_1, tau_2): u1 = (A + B)/2, u2 = (A - B)/2
+        return 4 * d * np.array([(AB[0] + AB[1]) / 2, (AB[0] - AB[1]) / 2])
+
+    u1, u2 = w[1] / (4 * d), w[2] / (4 * d)
+    req = np.array([u1 + u2, u1 - u2])
+    t0, t1 = torque(ctr), torque(req) - torque(ctr)
+    base = Minv[:, 1] * t0[0] + Minv[:, 2] * t0[1]
+    g = Minv[:, 1] * t1[0] + Minv[:, 2] * t1[1]
+    a_f, a_y = Minv[:, 0], Minv[:, 3]
+
+    def box(cols, shift):
+        A = np.column_stack(cols)
+        return np.vstack([A, -A]), np.concatenate([hi - shift, shift - lo])
+
+    free = (None, None)
+    A, b = box([g, a_f, a_y], base)
+    r1 = linprog([-1, 0, 0], A_ub=A, b_ub=b + 1e-12, bounds=[(0, 1), free, free],
+                 method="highs")
+    s = r1.x[0] * (1 - 1e-10)
+    A, b = box([a_f, a_y], base + s * g)
+    A = np.column_stack([A, np.zeros(8)])
+    A = np.vstack([A, [[1, 0, -1], [-1, 0, -1]]])
+    b = np.concatenate([b + 1e-9, [w[0], -w[0]]])
+    r2 = linprog([0, 0, 1], A_ub=A, b_ub=b, bounds=[free, free, (0, None)], method="highs")
+    f = r2.x[0]
+    A, b = box([a_y], base + s * g + f * a_f)
+    A = np.column_stack([A, np.zeros(8)])
+    A = np.vstack([A, [[1, -1], [-1, -1]]])
+    b = np.concatenate([b + 1e-9, [w[3], -w[3]]])
+    r3 = linprog([0, 1], A_ub=A, b_ub=b, bounds=[free, (0, None)], method="highs")
+    return s, f, r3.x[0], M, ctr, req
+
+
+def test_allocation_in_the_reachable_box_keeps_the_priority_order(record_property):
+    """The nominal law's allocation with motor lag, in a per-motor box [lo, hi] (the
+    thrusts the motors reach within lag_response_time): every result in the box, a
+    feasible request returned as M^-1 w, and otherwise the roll/pitch torque the
+    largest step from the rectangle's centre towards the request, then the thrust,
+    then the yaw nearest to theirs, as three LPs find; in the full box [0, F_max]^4 it
+    is the variant's allocation of the ideal vehicle."""
+    alloc = _alloc_in()
+    p = np.array(params.vector({"use_motor_limits": 1}))
+    F_max = DEFAULTS["r"] * M * G / 4
+    d, c = DEFAULTS["d"], DEFAULTS["c"]
+    rng = np.random.default_rng(17)
+    kinds = {"inside": 0, "torque limited": 0, "thrust clamped": 0, "yaw clamped": 0}
+    worst = 0.0
+    for i in range(300):
+        a = rng.choice([0.0, rng.uniform(0.5, 0.99)])
+        lo = a * rng.uniform(0, F_max, 4)
+        hi = lo + (1 - a) * F_max
+        w = np.r_[rng.uniform(-2, 4 * F_max + 2), rng.normal(0, 1, 2) * rng.choice([0.02, 0.3, 1.0]),
+                  rng.normal(0, 0.1) * rng.choice([0.05, 1.0])]
+        if i % 5 == 0:   # inside the box: the centre of the box's own thrusts
+            F_in = rng.uniform(lo, hi)
+            w = np.r_[F_in.sum(), d * (F_in[0] + F_in[1] - F_in[2] - F_in[3]),
+                      d * (F_in[0] - F_in[1] - F_in[2] + F_in[3]),
+                      c * (F_in[0] - F_in[1] + F_in[2] - F_in[3])]
+        F, F_full = (np.asarray(o, float).ravel() for o in alloc(w[0], w[1:], lo, hi, p))
+        assert np.all(F >= lo - 1e-12) and np.all(F <= hi + 1e-12), (F, lo, hi)
+        if a == 0.0:
+            np.testing.assert_allclose(F, F_full, rtol=0, atol=1e-12)
+        s, f, y, Mx, ctr, req = _lp_in_box(w, lo, hi, d, c)
+        plain = np.linalg.solve(Mx, w)
+        if np.all(plain >= lo) and np.all(plain <= hi):
+            kinds["inside"] += 1
+            np.testing.assert_allclose(F, plain, rtol=0, atol=1e-12)
+            continue
+        f_a, t1, t2, t3 = Mx @ F
+        u1, u2 = t1 / (4 * d), t2 / (4 * d)
+        AB = np.array([u1 + u2, u1 - u2])
+        step = req - ctr
+        if step @ step > 1e-20:
+            s_a = (AB - ctr) @ step / (step @ step)
+            cross = (AB - ctr)[0] * step[1] - (AB - ctr)[1] * step[0]
+            assert abs(cross) < 1e-9 * (1 + np.linalg.norm(step))   # on the segment
+            assert s_a == pytest.approx(s, abs=1e-7)
+            kinds["torque limited"] += s < 1 - 1e-9
+        assert f_a == pytest.approx(f, abs=1e-6)
+        assert t3 == pytest.approx(y, abs=1e-6)
+        kinds["thrust clamped"] += abs(f - w[0]) > 1e-6
+        kinds["yaw clamped"] += abs(y - w[3]) > 1e-6
+        worst = max(worst, abs(f_a - f), abs(t3 - y))
+    print(f"\nallocation in the reachable box vs lexicographic LPs, 300 requests: {kinds}")
+    record_property("allocation in the box vs LP, worst", worst)
+    assert min(kinds.values()) >= 20

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Quadrotor"
-  guid="{08d629d4-e949-5104-a7e4-f073571d351d}"
+  guid="{dbcae37d-7c3a-5f6b-9280-3a62c48af424}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"
@@ -433,11 +433,11 @@
       <Real unit="1/s" min="0.0" start="50.0"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="lag_response_time" valueReference="92" causality="parameter" variability="fixed" initial="exact" description="variant: time constant with which the lag-compensated motor commands bring the predicted thrust to the allocated one (gain tau_motor / lag_response_time, at least 1); no effect without motor lag (0 &lt; lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)">
+    <ScalarVariable name="lag_response_time" valueReference="92" causality="parameter" variability="fixed" initial="exact" description="variant: horizon of the lag-aware allocation: the thrusts the motors can reach within it bound the nominal law's allocation, and the commands bring the predicted thrust to the allocated one in that time; no effect without motor lag (0 &lt; lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)">
       <Real unit="s" max="1.0" start="0.005"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="flip_lag_lead" valueReference="93" causality="parameter" variability="fixed" initial="exact" description="variant: the flip's braking curve and thrust look ahead by flip_lag_lead tau_motor (the motors' lag); 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)">
+    <ScalarVariable name="flip_lag_lead" valueReference="93" causality="parameter" variability="fixed" initial="exact" description="variant: the flip's rate loop acts on the state flip_lag_lead tau_motor ahead (the motors' lag), and its thrust on the tilt that far ahead; 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)">
       <Real unit="1" min="0.0" max="10.0" start="1.0"/>
     </ScalarVariable>
     <!-- 101 -->
@@ -489,7 +489,7 @@
       <Unknown index="53" dependencies="17 18 19 20 21 22 23 24 25"/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies="26 27 28"/>
-      <Unknown index="56" dependencies="26 27 28 29 30"/>
+      <Unknown index="56" dependencies="26 27 28 29 30 31"/>
       <Unknown index="57" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
       <Unknown index="58" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
       <Unknown index="59" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>

@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_INSTANTIATION_TOKEN "{fb5d485f-3c6e-593b-b2f7-d025eec5d692}"
+#define MODEL_INSTANTIATION_TOKEN "{8d45d597-653f-52aa-8a46-db2187e162b7}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX Quadrotor_fmi3_

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Quadrotor"
-  instantiationToken="{fb5d485f-3c6e-593b-b2f7-d025eec5d692}"
+  instantiationToken="{8d45d597-653f-52aa-8a46-db2187e162b7}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat">
@@ -131,8 +131,8 @@
     <Float64 name="flip_rate_gain" valueReference="96" description="variant: gain of the flip's rate loop, angular acceleration per rate error (0 &lt; flip_rate_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" start="160.0" initial="exact"/>
     <Float64 name="flip_lead_time" valueReference="97" description="variant: look-ahead of the up direction (body frame) for the choice of the flip's tilt axis while inverted (0 &lt;= flip_lead_time &lt;= 1; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="s" min="0.0" max="1.0" start="0.1" initial="exact"/>
     <Float64 name="flip_thrust_gain" valueReference="98" description="variant: vertical-speed gain of the flip's thrust request (0 &lt;= flip_thrust_gain; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="1/s" min="0.0" start="50.0" initial="exact"/>
-    <Float64 name="lag_response_time" valueReference="99" description="variant: time constant with which the lag-compensated motor commands bring the predicted thrust to the allocated one (gain tau_motor / lag_response_time, at least 1); no effect without motor lag (0 &lt; lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)" causality="parameter" variability="fixed" unit="s" max="1.0" start="0.005" initial="exact"/>
-    <Float64 name="flip_lag_lead" valueReference="100" description="variant: the flip's braking curve and thrust look ahead by flip_lag_lead tau_motor (the motors' lag); 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)" causality="parameter" variability="fixed" unit="1" min="0.0" max="10.0" start="1.0" initial="exact"/>
+    <Float64 name="lag_response_time" valueReference="99" description="variant: horizon of the lag-aware allocation: the thrusts the motors can reach within it bound the nominal law's allocation, and the commands bring the predicted thrust to the allocated one in that time; no effect without motor lag (0 &lt; lag_response_time &lt;= 1; project choice (issue 11): see model/params.py)" causality="parameter" variability="fixed" unit="s" max="1.0" start="0.005" initial="exact"/>
+    <Float64 name="flip_lag_lead" valueReference="100" description="variant: the flip's rate loop acts on the state flip_lag_lead tau_motor ahead (the motors' lag), and its thrust on the tilt that far ahead; 0: no lead (0 &lt;= flip_lag_lead &lt;= 10; project choice (issue 11): see model/params.py)" causality="parameter" variability="fixed" unit="1" min="0.0" max="10.0" start="1.0" initial="exact"/>
     <Float64 name="handover_tilt" valueReference="101" description="variant: the flip hands over to the nominal law only when the tilt is below this (and the rate and fall are small) (0 &lt; handover_tilt &lt;= 45; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="deg" max="45.0" start="5.0" initial="exact"/>
     <Float64 name="handover_rate" valueReference="102" description="variant: the flip hands over to the nominal law only when the roll/pitch rate |(omega_1, omega_2)| is below this (and the tilt and fall are small) (0 &lt; handover_rate &lt;= 10; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="rad/s" max="10.0" start="1.0" initial="exact"/>
     <Float64 name="handover_vz" valueReference="103" description="variant: the flip hands over to the nominal law only when the vertical speed v_z is above minus this, i.e. the fall is arrested (and tilt and rate are small) (0 &lt;= handover_vz &lt;= 5; project choice (issue 5): see model/params.py)" causality="parameter" variability="fixed" unit="m/s" min="0.0" max="5.0" start="0.2" initial="exact"/>
@@ -172,7 +172,7 @@
     <Output valueReference="53" dependencies="17 18 19 20 21 22 23 24 25"/>
     <Output valueReference="54" dependencies=""/>
     <Output valueReference="55" dependencies="26 27 28"/>
-    <Output valueReference="56" dependencies="26 27 28 29 30"/>
+    <Output valueReference="56" dependencies="26 27 28 29 30 31"/>
     <Output valueReference="57" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
     <Output valueReference="58" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
     <Output valueReference="59" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>

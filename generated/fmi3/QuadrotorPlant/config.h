@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_INSTANTIATION_TOKEN "{b7894d26-395f-5c90-bc94-c77dc22c7705}"
+#define MODEL_INSTANTIATION_TOKEN "{95341edb-4936-5b3f-9046-d9c8fad72c01}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX QuadrotorPlant_fmi3_

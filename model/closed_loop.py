@@ -61,7 +61,8 @@ def rate_loop_rates(P: Symbols):
     x = plant.RIGID_BODY.assemble(p=zero, v=zero, sigma=zero, omega=omega)
     xc = controller.STATES.assemble(z_d=zero, z_tau=zero, sigma_c=zero, sigma_c_dot=zero,
                                     int_sigma_e=zero, delta_omega_0=zero,
-                                    F_hat=ca.SX.zeros(4), recovery_latch=0, initialised=1)
+                                    F_hat=ca.SX.zeros(4), heading=0, recovery_latch=0,
+                                    initialised=1)
     u = INPUTS.assemble(p_d=zero, v_d=zero, a_d=zero, sigma_hat=zero, omega_hat=omega,
                         d=zero, tau_d=zero)
     F, _, _ = control_sample(xc, x, u, P, ca.SX(1e-3))  # F does not depend on h

@@ -34,6 +34,8 @@ STATES = Layout(
     vector("delta_omega_0", "123", "rad/s", "delta_omega when the nominal law began (Eq 57)"),
     vector("F_hat", "1234", "N", "the controller's model of the actual motor thrusts: its "
            "commands through the motor lag with tau_motor"),
+    scalar("heading", "rad", "the variant's heading held from when its nominal law began "
+           "(with motor lag; model/variant.py)"),
     scalar("recovery_latch", "1", "1 until the up-down recovery has ended for good "
            "(Section VI)"),
     scalar("initialised", "1", "0 before the first step; the first step starts the "
@@ -80,7 +82,7 @@ def start():
     zero = [0.0, 0.0, 0.0]
     return STATES.assemble(z_d=zero, z_tau=zero, sigma_c=zero, sigma_c_dot=zero,
                            int_sigma_e=zero, delta_omega_0=zero, F_hat=[0.0] * 4,
-                           recovery_latch=1.0, initialised=0.0)
+                           heading=0.0, recovery_latch=1.0, initialised=0.0)
 
 
 def _continuous_rhs(xs, v, sigma, omega, f_B, tau, target, integrate, P: Symbols):
@@ -114,7 +116,7 @@ def _start_state(xc, p, v, omega, ref, P: Symbols):
         z_tau=observer.torque_observer_start(omega, P),
         sigma_c=sigma_d, sigma_c_dot=ca.SX.zeros(3), int_sigma_e=ca.SX.zeros(3),
         delta_omega_0=STATES.get(xc, "delta_omega_0"), F_hat=STATES.get(xc, "F_hat"),
-        recovery_latch=1, initialised=0)
+        heading=STATES.get(xc, "heading"), recovery_latch=1, initialised=0)
 
 
 def _switch_command(sigma_c, sigma_c_dot):
@@ -198,14 +200,29 @@ def step(xc, x, est, ref, P: Symbols, h):
 
     initialised = STATES.get(xc, "initialised")
     xs = STATES.split(ca.if_else(initialised > 0.5, xc, _start_state(xc, p, v, omega, ref, P)))
-    s_c, s_cd = xs.sigma_c, xs.sigma_c_dot
 
     d_hat = observer.force_estimate(xs.z_d, v, P)
     tau_d_hat = observer.torque_estimate(xs.z_tau, omega, P)
 
     U_t = control.outer_loop(p, v, ref, d_hat, P)
     f_B = control.thrust(U_t, P)
-    target = control.filter_target(control.desired_attitude(U_t), s_c)
+    sigma_min = control.desired_attitude(U_t)
+
+    # the variant's flip (model/variant.py): whether it runs does not depend on the laws
+    phi = mrp.tilt_deg(sigma)
+    ready = variant.handover_ready(sigma, omega, v[2], P)
+    active_v = variant.recovery_active(xs.recovery_latch, initialised, phi, ready, P)
+    # with motor lag the variant holds the heading its nominal law began with, and its
+    # command filter starts there on the commanded attitude of that heading
+    lag_v = ca.logic_and(P.controller_variant > 0.5, plant.has_motor_lag(P))
+    begins = ca.logic_and(xs.recovery_latch > 0.5, ca.logic_not(active_v))
+    heading = ca.if_else(ca.logic_and(lag_v, begins), variant.heading_of(sigma, sigma_min),
+                         xs.heading)
+    sigma_held = variant.with_heading(sigma_min, heading)
+    restart = ca.logic_and(lag_v, begins)
+    s_c = ca.if_else(restart, sigma_held, xs.sigma_c)
+    s_cd = ca.if_else(restart, ca.SX.zeros(3), xs.sigma_c_dot)
+    target = control.filter_target(ca.if_else(lag_v, sigma_held, sigma_min), s_c)
 
     s_cdd = control.command_filter_rhs(s_c, s_cd, target, P)
     omega_c = control.commanded_rate(s_c, s_cd)
@@ -219,7 +236,6 @@ def step(xc, x, est, ref, P: Symbols, h):
     inner = control.inner_loop(sigma, omega, s_c, omega_c, omega_c_dot, int_e, d_omega_0,
                                tau_d_hat, P)
 
-    phi = mrp.tilt_deg(sigma)
     active_paper = control.recovery_active(xs.recovery_latch, phi, P)
     F_paper = ca.if_else(active_paper, control.recovery_thrusts(sigma, phi, P),
                          plant.allocate(f_B, inner.tau, P))
@@ -233,8 +249,6 @@ def step(xc, x, est, ref, P: Symbols, h):
     _, tau_hat = plant.wrench(xs.F_hat, P)
     alpha_act = ca.solve(J, tau_hat - ca.cross(omega, J @ omega))
     f_flip, tau_flip, _, _ = variant.flip_command(sigma, omega, v[2], P, alpha_act)
-    ready = variant.handover_ready(sigma, omega, v[2], P)
-    active_v = variant.recovery_active(xs.recovery_latch, initialised, phi, ready, P)
     f_v = ca.if_else(active_v, f_flip, f_B)
     tau_v = ca.if_else(active_v, tau_flip, inner_v.tau)
     # with motor lag: the flip's wrench allocated in [0, F_max] and each motor driven
@@ -269,7 +283,7 @@ def step(xc, x, est, ref, P: Symbols, h):
                               sigma_c_dot=s_cd_next, int_sigma_e=y.int_sigma_e,
                               delta_omega_0=d_omega_0,
                               F_hat=plant.motor_thrust(xs.F_hat, F_cmd, h, P),
-                              recovery_latch=active, initialised=1)
+                              heading=heading, recovery_latch=active, initialised=1)
     # the torque just after t_k: with lag the motors' (continuous) thrust, F_hat; without
     # it the new command itself (the thrust jumps to it at t_k)
     _, tau_act = plant.wrench(ca.if_else(plant.has_motor_lag(P), xs.F_hat, F_cmd), P)

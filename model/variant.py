@@ -295,6 +295,23 @@ def recovery_active(latch, initialised, phi_deg, ready, P: Symbols):
 # --------------------------------------------------------------------------
 # motor lag (issue 11)
 # --------------------------------------------------------------------------
+def heading_of(sigma, sigma_min):
+    """The heading of the attitude ``sigma`` about the body z axis of ``sigma_min``,
+    rad in ``(-pi, pi]``: the twist about z of ``R(sigma) R(sigma_min)^T``
+    (``atan2(Q_12 - Q_21, Q_11 + Q_22)``), the rotation that :func:`with_heading`
+    puts back."""
+    Q = mrp.R(mrp.relative(sigma, sigma_min))
+    return ca.atan2(Q[0, 1] - Q[1, 0], Q[0, 0] + Q[1, 1])
+
+
+def with_heading(sigma_min, heading):
+    """``sigma_min`` turned by ``heading`` (rad) about its own body z axis: ``R =
+    R_z(heading) R(sigma_min)``, the same thrust axis (``R^T e3 = R(sigma_min)^T e3``)
+    with the heading held (Eq 49 leaves the heading free; the paper's law takes the
+    minimal rotation's)."""
+    s_psi = ca.vertcat(0, 0, ca.tan(heading / 4))
+    return mrp.relative(s_psi, -sigma_min)
+
 def reachable_box(F_hat, P: Symbols):
     """``(lo, hi, a)``: the thrusts each motor can reach ``lag_response_time`` from now,
     N, and ``a = exp(-lag_response_time / tau_motor)``.

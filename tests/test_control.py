@@ -117,7 +117,7 @@ def random_sigma(rng, n):
 # layout
 # --------------------------------------------------------------------------
 def test_layout_and_start_state():
-    assert len(XC.names) == len(XC) == len(controller.start()) == 24
+    assert len(XC.names) == len(XC) == len(controller.start()) == 25
     # the controller's motor model starts at idle, as the plant's motors do by default
     assert_allclose(XC.get(controller.start(), "F_hat"), 0.0)
     assert controller.OUTPUTS.names == (
@@ -511,7 +511,8 @@ def test_step_is_independent_of_the_mrp_set():
         s_cd, pid = rng.normal(0, 0.5, 3), rng.normal(0, 0.1, 6)
         xc = XC.assemble(z_d=obs[:3], z_tau=obs[3:], sigma_c=s_c, sigma_c_dot=s_cd,
                          int_sigma_e=pid[:3], delta_omega_0=pid[3:],
-                         F_hat=rng.uniform(0, QUARTER, 4), recovery_latch=0.0,
+                         F_hat=rng.uniform(0, QUARTER, 4), heading=rng.uniform(-3, 3),
+                         recovery_latch=0.0,
                          initialised=1.0)
         ref = rng.normal(0, 1, 9)
         F0, _, o0, _ = step(xc, x, ref)
@@ -691,7 +692,7 @@ def test_step_is_finite_for_any_attitude_and_spin():
         s_cd, pid = rng.normal(0, 1, 3), rng.normal(0, 1, 6)
         xc_rand = XC.assemble(z_d=obs[:3], z_tau=obs[3:], sigma_c=s_c, sigma_c_dot=s_cd,
                               int_sigma_e=pid[:3], delta_omega_0=pid[3:],
-                              F_hat=rng.uniform(0, QUARTER, 4),
+                              F_hat=rng.uniform(0, QUARTER, 4), heading=rng.uniform(-3, 3),
                               recovery_latch=float(k % 2), initialised=1.0)
         for xc in (controller.start(), xc_rand):
             for src in (0, 1):

@@ -320,7 +320,8 @@ def test_control_sample_c_equals_casadi_at_random_controller_states(record_prope
         x = _random_state(rng)
         XC = controller.STATES
         xc = XC.assemble({f.name: rng.normal(size=f.size) for f in XC.fields if f.is_vector},
-                         recovery_latch=rng.integers(0, 2), initialised=rng.integers(0, 2))
+                         heading=rng.uniform(-3, 3), recovery_latch=rng.integers(0, 2),
+                         initialised=rng.integers(0, 2))
         s_c = XC.get(xc, "sigma_c")
         xc = XC.replace(xc, sigma_c=s_c * 0.9 / max(1.0, np.linalg.norm(s_c)))  # in the ball
         u = rng.normal(size=closed_loop.NU)

@@ -442,3 +442,48 @@ def test_allocation_in_the_reachable_box_keeps_the_priority_order(record_propert
     print(f"\nallocation in the reachable box vs lexicographic LPs, 300 requests: {kinds}")
     record_property("allocation in the box vs LP, worst", worst)
     assert min(kinds.values()) >= 20
+
+
+def test_held_heading_keeps_the_thrust_axis_and_is_recovered():
+    """``with_heading(sigma_min, psi)`` turns the commanded attitude about its own body
+    z axis: the thrust axis is that of ``sigma_min`` (SciPy) and ``heading_of`` finds
+    ``psi`` again; the heading of an attitude is the twist SciPy's rotations give."""
+    import casadi as ca
+    from mrpquad.model import variant
+    s, sm, psi = ca.SX.sym("s", 3), ca.SX.sym("sm", 3), ca.SX.sym("psi")
+    f = ca.Function("h", [sm, psi, s], [variant.with_heading(sm, psi),
+                                          variant.heading_of(s, sm)])
+    rng = np.random.default_rng(8)
+    for _ in range(200):
+        sm_v = Rotation.random(random_state=rng.integers(1 << 31)).as_mrp()
+        psi_v = rng.uniform(-math.pi, math.pi)
+        sd = np.asarray(f(sm_v, psi_v, np.zeros(3))[0], float).ravel()
+        # body z in I: the same thrust axis
+        np.testing.assert_allclose(Rotation.from_mrp(sd).apply([0, 0, 1.0]),
+                                   Rotation.from_mrp(sm_v).apply([0, 0, 1.0]), atol=1e-12)
+        # the rotation between them is psi about that axis
+        rel = (Rotation.from_mrp(sm_v).inv() * Rotation.from_mrp(sd)).as_rotvec()
+        np.testing.assert_allclose(rel, [0, 0, psi_v], atol=1e-9)
+        back = float(f(sm_v, 0.0, sd)[1])
+        assert back == pytest.approx(psi_v, abs=1e-9)
+
+
+def test_a_start_spinning_in_yaw_is_handed_over_without_swinging_out(record_property):
+    """Tilted 42 deg and spinning at 5.6 rad/s about body z, with 50 ms of motor lag
+    (found by the SO(3) study): the flip rights it and hands over only when the yaw
+    rate is small too, and the nominal law holds the heading it begins with instead of
+    turning back through ~180 deg to the minimal rotation's (which through the lag
+    swung the vehicle out to 75 deg and lost 0.52 m; the ideal vehicle: 0.003 m)."""
+    from mrpquad.sim import robustness
+    sigma0 = [0.031143498, 0.200977012, 0.294897509]
+    omega0 = [2.109439430, 1.016262226, 5.620746225]
+    sc = robustness._hover_scenario(np.array(sigma0), np.array(omega0), 5.0,
+                                    robustness.study_parameters(
+                                        {**VEHICLE, "controller_variant": 1}))
+    log = flight.fly(sc, with_estimator=False)
+    lost = 10.0 - log.column("p_z").min()
+    record_property("height lost", lost)
+    assert lost < 0.1
+    # after the hand-over the tilt is the outer loop's, to regain the setpoint (24 deg
+    # at most here; the swing-out reached 75 deg)
+    assert log.column("phi")[log.column("t") > 0.6].max() < 35.0

@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_GUID "{dbcae37d-7c3a-5f6b-9280-3a62c48af424}"
+#define MODEL_GUID "{51e7606b-5ee3-5fec-8efe-276fb05c8d7d}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 0 /* Model Exchange: model_derivatives */
@@ -25,7 +25,7 @@
 #define MODEL_NU 21
 #define MODEL_NP 57
 #define MODEL_NY 22
-#define MODEL_NZ 24
+#define MODEL_NZ 25
 #define MODEL_NHOLD 10
 /* entries of the tables by value reference (tables.h) */
 #define N_REAL_VARS 97

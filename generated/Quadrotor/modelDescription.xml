@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Quadrotor"
-  guid="{dbcae37d-7c3a-5f6b-9280-3a62c48af424}"
+  guid="{51e7606b-5ee3-5fec-8efe-276fb05c8d7d}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"
@@ -485,9 +485,9 @@
       <Unknown index="49" dependencies="29"/>
       <Unknown index="50" dependencies="30"/>
       <Unknown index="51" dependencies="31"/>
-      <Unknown index="52" dependencies="17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="53" dependencies="17 18 19 20 21 22 23 24 25"/>
-      <Unknown index="54" dependencies=""/>
+      <Unknown index="52" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="53" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+      <Unknown index="54" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
       <Unknown index="55" dependencies="26 27 28"/>
       <Unknown index="56" dependencies="26 27 28 29 30 31"/>
       <Unknown index="57" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>

@@ -175,11 +175,11 @@ static const Bound P_BOUNDS[MODEL_NP] = {
 };
 static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
 static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3", "F_act_1", "F_act_2", "F_act_3", "F_act_4"};
 static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)", "der(F_act_1)", "der(F_act_2)", "der(F_act_3)", "der(F_act_4)"};
 static const char *const OUTPUT_NAMES[FMU_MAX1(MODEL_NY)] = {"F_1", "F_2", "F_3", "F_4", "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z", "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery", "tau_act_1", "tau_act_2", "tau_act_3"};
-static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "F_hat_1", "F_hat_2", "F_hat_3", "F_hat_4", "recovery_latch", "initialised"};
+static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "F_hat_1", "F_hat_2", "F_hat_3", "F_hat_4", "heading", "recovery_latch", "initialised"};
 static const char *const LOG_CATEGORY_NAMES[N_LOG_CATEGORIES] = {"logStatusError", "logStatusWarning", "logStatusDiscard"};
 /* the status a message of each category carries */
 static const FmuStatus LOG_CATEGORY_STATUS[N_LOG_CATEGORIES] = {FMU_ERROR, FMU_WARNING, FMU_DISCARD};

@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_GUID "{a88db08b-5eec-5049-8ba4-2dbffcdc43c2}"
+#define MODEL_GUID "{ae930367-d1e6-55fa-aa50-6fd6d52fbc07}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 1 /* Model Exchange: model_derivatives */

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="QuadrotorPlant"
-  guid="{a88db08b-5eec-5049-8ba4-2dbffcdc43c2}"
+  guid="{ae930367-d1e6-55fa-aa50-6fd6d52fbc07}"
   description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat"

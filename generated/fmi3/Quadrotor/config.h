@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_INSTANTIATION_TOKEN "{8d45d597-653f-52aa-8a46-db2187e162b7}"
+#define MODEL_INSTANTIATION_TOKEN "{d267ed24-afca-56b9-8f35-40d1e0c335fe}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX Quadrotor_fmi3_
@@ -32,7 +32,7 @@
 #define MODEL_NU 21
 #define MODEL_NP 57
 #define MODEL_NY 22
-#define MODEL_NZ 24
+#define MODEL_NZ 25
 #define MODEL_NHOLD 10
 /* entries of the tables by value reference (tables.h) */
 #define N_REAL_VARS 104

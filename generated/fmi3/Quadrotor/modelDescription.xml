@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Quadrotor"
-  instantiationToken="{8d45d597-653f-52aa-8a46-db2187e162b7}"
+  instantiationToken="{d267ed24-afca-56b9-8f35-40d1e0c335fe}"
   description="MRP quadrotor with the paper's controller (observers, bounded outer loop, command filter, nonlinear PID inner loop, up-down recovery, mixer and motor limits); the outputs at a communication point are the controller's sample there, held over the next step while the plant is integrated by fixed-step RK4"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat">
@@ -168,9 +168,9 @@
     <Output valueReference="49" dependencies="29"/>
     <Output valueReference="50" dependencies="30"/>
     <Output valueReference="51" dependencies="31"/>
-    <Output valueReference="52" dependencies="17 18 19 20 21 22 23 24 25"/>
-    <Output valueReference="53" dependencies="17 18 19 20 21 22 23 24 25"/>
-    <Output valueReference="54" dependencies=""/>
+    <Output valueReference="52" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="53" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
+    <Output valueReference="54" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>
     <Output valueReference="55" dependencies="26 27 28"/>
     <Output valueReference="56" dependencies="26 27 28 29 30 31"/>
     <Output valueReference="57" dependencies="17 18 19 20 21 22 23 24 25 26 27 28 29 30 31"/>

@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_INSTANTIATION_TOKEN "{95341edb-4936-5b3f-9046-d9c8fad72c01}"
+#define MODEL_INSTANTIATION_TOKEN "{acfcb747-206d-5cc0-ad23-e19b46de89fc}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX QuadrotorPlant_fmi3_

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="QuadrotorPlant"
-  instantiationToken="{95341edb-4936-5b3f-9046-d9c8fad72c01}"
+  instantiationToken="{acfcb747-206d-5cc0-ad23-e19b46de89fc}"
   description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat">

@@ -145,15 +145,19 @@ def fused(f, sensors, meas: np.ndarray, var: np.ndarray, h: float) -> Estimator:
     cf = f._f
     names, res = cf.in_names, cf.out_names
     nx = f.x.size
+    ne = f.est.size   # the estimate inputs: the first ne entries of the filter state
     f._Ts[0] = f._Ts_set = h     # as the first sample() sets it
+    feedback = [(res.index("x_next"), nx, f.x), (res.index("P_next"), nx * nx, f.P_flat)]
+    if nx > ne:   # the state with the gyro bias: x_next is not bound to the estimate
+        feedback.append((res.index("x_next"), ne, f.est))
 
     def rebind(k: int):
         k0, block = sensors.noise_block(k)
         return [(False, names.index("noise"), block, k0, block.shape[1])], k0 + len(block)
+    # the covariance diagonal of the estimate (attitude and rate; not the bias)
     return Estimator(parts=cf.c_call_parts(), rebind=rebind, have=(f._have, sensors.every),
-                     feedback=[(res.index("x_next"), nx, f.x),
-                               (res.index("P_next"), nx * nx, f.P_flat)],
-                     records=[(f.z, 1, 6, meas), (f.P_flat, nx + 1, nx, var)])
+                     feedback=feedback,
+                     records=[(f.z, 1, 6, meas), (f.P_flat, nx + 1, var.shape[1], var)])
 
 
 def run(sim, inp, out, states, *, n: int, h: float, rows: Callable, estimator: Estimator,

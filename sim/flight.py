@@ -91,6 +91,9 @@ class FlightLog:
     #: controller's stability bound at the first step), each once
     fmu_warnings: list = field(default_factory=list)
     k: np.ndarray | None = None   # (rows,) step index of each logged row
+    #: which loop flew steps 1..n: "c" (:mod:`sim.fastloop`) or "python"
+    #: (:func:`c_loop_refusal` says why a flight asked to go fast did not)
+    loop: str = "python"
 
     def column(self, name: str) -> np.ndarray:
         n = self.n_done
@@ -322,6 +325,34 @@ class SeparateEkf(Estimator):
 
 ESTIMATORS = {"none": TrueAttitude, "fused": FusedEkf, "separate": SeparateEkf}
 
+#: the estimators whose steps the C master loop (:mod:`sim.fastloop`) runs itself
+C_LOOP_ESTIMATORS = ("none", "fused")
+
+
+def c_loop_refusal(estimator: str, values: dict, rate: float) -> str | None:
+    """Why the C master loop cannot fly steps 1..n of a flight with ``estimator``
+    and the parameter ``values`` at ``rate`` (None: it can), the one rule
+    :func:`fly` follows.
+
+    The C loop runs the state of the FMU (every plant state, the realistic
+    vehicle's motor states too) and the fused sensors + EKF call of generated C,
+    with or without the gyro bias in the filter's state (``ekf_gyro_bias``).  It
+    does not run :class:`sim.latency.DelayedEkf` (the filter that fuses a late
+    attitude solution at its own time and propagates forward again, in Python):
+    a flight with ``attitude_latency`` of at least one step, and any flight with
+    the ``"separate"`` estimator, is flown by the Python loop, the reference,
+    which gives the C loop's numbers bit for bit where both fly
+    (tests/test_fastloop.py)."""
+    if estimator not in C_LOOP_ESTIMATORS:
+        return f"the {estimator!r} estimator runs in Python"
+    if estimator != "none":
+        from .sensors import latency_steps
+        delay = latency_steps(values, rate)
+        if delay:
+            return (f"attitude_latency = {values['attitude_latency']:g} s ({delay} steps): "
+                    "the late attitude solution is fused by sim.latency.DelayedEkf, in Python")
+    return None
+
 
 # ----------------------------------------------------------------- the flight
 def divergence_message(p, t: float) -> str:
@@ -408,7 +439,10 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         Steps 1..n in C (:mod:`sim.fastloop`, ``"none"`` and ``"fused"``): the
         same calls on the same buffers in the same order as the loop below,
         which is the reference (``fast=False``), so the same numbers bit for
-        bit, with one Python/C crossing per block of steps.
+        bit, with one Python/C crossing per block of steps.  A flight the C
+        loop cannot fly (:func:`c_loop_refusal`: the ``"separate"`` estimator,
+        an ``attitude_latency``) is flown by the Python loop; ``log.loop`` says
+        which loop flew.
     reuse_instance : bool
         Fly on this process's instance of the FMU, reset by ``fmi2Reset``,
         instead of a new one (the campaign workers).
@@ -444,10 +478,14 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         from .sensors import Sensors
         lib = CLibrary.shared()   # loaded and checked once per process
         sensors = Sensors(n_steps=n + 1, rate=rate, seed=int(seed), values=values, lib=lib)
-        if sensors.delay and estimator == "fused":
-            estimator = "separate"   # the fused C measures the current attitude only
+    # with a late attitude solution the fused C cannot serve (it measures the current
+    # attitude), nor the C loop: the separate filter, sim.latency.DelayedEkf, in Python
+    refusal = c_loop_refusal(estimator, values, rate)
+    if sensors is not None and sensors.delay and estimator == "fused":
+        estimator = "separate"
     cls = ESTIMATORS[estimator]
-    fast = fast and estimator in ("none", "fused")
+    fast = fast and refusal is None
+    log.loop = "c" if fast else "python"
     clock = Clock(("setup", "fmu") + cls.parts + ("logging",) + (("fast_loop",) if fast else ()))
     label = progress if isinstance(progress, str) else f"flying {scenario.name}"
     bar = Progress(n, label, unit="steps", enabled=bool(progress))

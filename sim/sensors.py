@@ -50,6 +50,12 @@ BLOCK = 4096
 _GYRO, _ATT, _SHADOW = NOISE.slice("gyro"), NOISE.slice("attitude_rotvec"), NOISE.slice("use_shadow")
 
 
+
+def latency_steps(values, rate: float) -> int:
+    """The attitude solution's latency in steps at ``rate`` (Hz):
+    ``round(attitude_latency * rate)``; ``values`` by name (``attitude_latency``, s)."""
+    return int(round(values["attitude_latency"] * rate))
+
 class Sensors:
     """Measurements for steps ``k = 0 .. n_steps - 1`` at communication rate
     ``rate`` (Hz).  ``values``: parameter overrides (or a full table)."""
@@ -76,7 +82,7 @@ class Sensors:
         bias_rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(0,)))
         self.bias = v["gyro_bias"] * bias_rng.standard_normal(3)
         #: the attitude solution arriving at step k is that of step k - delay
-        self.delay = int(round(v["attitude_latency"] * self.rate))
+        self.delay = latency_steps(v, self.rate)
         # the true attitude of the last delay + 1 steps (measure() is called in order)
         self._history = np.zeros((self.delay + 1, 3))
         prob = self.shadow_probability

@@ -116,3 +116,50 @@ def test_the_c_struct_matches_its_python_mirror():
     lib = ctypes.CDLL(str(CLibrary.shared().path))
     lib.mrpquad_flight_loop_size.restype = ctypes.c_size_t
     assert lib.mrpquad_flight_loop_size() == ctypes.sizeof(fastloop._Loop)
+
+
+def test_the_realistic_vehicle_bit_for_bit_with_the_bias_estimating_ekf():
+    # the 16-state plant (motor lag from idle motors, drag, mass and inertia error), the
+    # variant with its lag-aware recovery, a biased gyro and the EKF with the bias in its
+    # state (estimator_bias_sample, 9 states): the C loop flies it when the attitude
+    # solution is on time; through the flip and past a block of sensor noise
+    sc = scenarios.get("realistic")
+    kw = dict(duration=4.5, seed=3, log_every=3, overrides={"attitude_latency": 0.0})
+    ref = flight.fly(sc, fast=False, **kw)
+    fast = flight.fly(sc, fast=True, **kw)
+    assert (ref.loop, fast.loop) == ("python", "c") and ref.stopped is None
+    _same(ref, fast)
+    # the realistic terms were in the flight: the motors lag their commands, the
+    # filter's covariance is the 9-state one's (its first six diagonal entries logged)
+    F = fast.columns(["F_1", "F_2", "F_3", "F_4"])
+    F_act = fast.columns(["F_act_1", "F_act_2", "F_act_3", "F_act_4"])
+    assert (F_act[0] == 0).all() and np.abs(F - F_act).max() > 0.1
+    assert np.isfinite(fast.ekf_std[:fast.n_done]).all()
+    assert fast.values["ekf_gyro_bias"] == 1 and fast.values["gyro_bias"] > 0
+
+
+def test_a_late_attitude_solution_is_flown_by_the_python_loop():
+    # the scenario as it is: 10 ms of latency, fused at its own time by sim.latency's
+    # DelayedEkf, which the C loop does not run: fast=True flies the Python loop (the
+    # rule, c_loop_refusal), with the numbers of fast=False
+    sc = scenarios.get("realistic")
+    values = flight.resolve_values(sc)
+    why = flight.c_loop_refusal("fused", values, sc.rate)
+    assert "attitude_latency = 0.01 s (10 steps)" in why and "DelayedEkf" in why
+    kw = dict(duration=1.0, seed=4)
+    asked = flight.fly(sc, fast=True, **kw)
+    ref = flight.fly(sc, fast=False, **kw)
+    assert asked.loop == "python" and "fast_loop" not in asked.wall
+    assert "ekf" in asked.wall    # the separate filter flew (the fused C cannot)
+    _same(ref, asked)
+
+
+@pytest.mark.parametrize("estimator, latency, refused", [
+    ("none", 0.0, None), ("none", 0.01, None),   # no sensors: the latency does not matter
+    ("fused", 0.0, None), ("fused", 0.0004, None),   # below half a step: no delay
+    ("fused", 0.01, "DelayedEkf"), ("separate", 0.0, "runs in Python"),
+])
+def test_the_rule_of_the_c_loop(estimator, latency, refused):
+    values = flight.resolve_values(scenarios.get("paper"), {"attitude_latency": latency})
+    why = flight.c_loop_refusal(estimator, values, 1000.0)
+    assert why is None if refused is None else refused in why

@@ -1,20 +1,22 @@
-"""The distribution of the height lost over SO(3), from ``mrpquad robustness`` records.
+"""The distribution of the height lost over SO(3), from campaign folders.
 
-Reads the ``robustness.json`` of one or more runs and prints the percentiles of the
-height lost and of the settling time, and draws one figure: the empirical CDF of the
-height lost of each run, and the height lost against the initial tilt.
+Reads the ``results.parquet`` of one or more folders written by ``mrpquad
+robustness`` or ``mrpquad campaign`` (so3, realistic-so3, ...) and prints the
+percentiles of the height lost and of the settling time, and draws one figure: the
+empirical CDF of the height lost of each run, and the height lost against the
+initial tilt.
 
     mrpquad robustness --n 500 --set controller_variant=1 --out runs/so3-ideal
-    mrpquad robustness --n 500 --set controller_variant=1 --set tau_motor=0.05 \\
-        --set mass_error=0.1 --set inertia_error=-0.1 --set drag_xy=0.1 \\
-        --set drag_z=0.05 --out runs/so3-realistic
-    python scripts/so3_distribution.py runs/so3-ideal runs/so3-realistic \\
+    mrpquad robustness --n 500 --set tau_motor=0.05 --set mass_error=0.1 \\
+        --set inertia_error=-0.1 --set drag_xy=0.1 --set drag_z=0.05 \\
+        --set controller_variant=1 --out runs/real-so3
+    mrpquad campaign realistic-so3 --n 500 --out runs/realistic-so3
+    python scripts/so3_distribution.py runs/so3-ideal runs/real-so3 runs/realistic-so3 \\
         --out runs/so3-height-lost.png
 """
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 import numpy as np
@@ -23,13 +25,13 @@ PERCENTILES = (50, 75, 90, 95, 99, 100)
 
 
 def load(folder: Path) -> dict:
-    d = json.loads((Path(folder) / "robustness.json").read_text())
-    o = d["outcomes"]
-    return {"name": Path(folder).name, "summary": d["summary"],
-            "height_lost": np.array([x["height_lost"] for x in o]),
-            "settling_time": np.array([x["settling_time"] for x in o], float),
-            "tilt0": np.array([x["tilt0_deg"] for x in o]),
-            "success": np.array([x["success"] for x in o])}
+    import pandas as pd
+    df = pd.read_parquet(Path(folder) / "results.parquet")
+    return {"name": Path(folder).name, "n": len(df),
+            "success_rate": float(df.success.mean()), "any_nan": bool(df.nan.any()),
+            "height_lost": df.height_lost.to_numpy(float),
+            "settling_time": df.settling_time.to_numpy(float),
+            "tilt0": df.tilt0_deg.to_numpy(float), "success": df.success.to_numpy(bool)}
 
 
 def table(runs) -> str:
@@ -39,9 +41,8 @@ def table(runs) -> str:
     for r in runs:
         hl = np.percentile(r["height_lost"], PERCENTILES)
         st = np.nanpercentile(r["settling_time"], (50, 90, 100))
-        s = r["summary"]
-        lines.append(f"| {r['name']} | {s['n']} | {100 * s['success_rate']:.1f} % | "
-                     f"{'yes' if s['any_nan'] else 'no'} | "
+        lines.append(f"| {r['name']} | {r['n']} | {100 * r['success_rate']:.1f} % | "
+                     f"{'yes' if r['any_nan'] else 'no'} | "
                      + " / ".join(f"{v:.3f}" for v in hl) + " m | "
                      f"{r['height_lost'].mean():.3f} m | "
                      + " / ".join(f"{v:.2f}" for v in st) + " s |")
@@ -74,7 +75,7 @@ def plot(runs, path: Path) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("runs", nargs="+", type=Path, help="folders written by mrpquad robustness")
+    ap.add_argument("runs", nargs="+", type=Path, help="folders written by mrpquad robustness or mrpquad campaign")
     ap.add_argument("--out", type=Path, default=None, help="write the figure here (PNG)")
     a = ap.parse_args()
     runs = [load(f) for f in a.runs]

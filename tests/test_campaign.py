@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mrpquad.sim import campaign, cli, runfolder, spec, store
+from mrpquad.sim import campaign, cli, flight, runfolder, spec, store
 
 pd = pytest.importorskip("pandas")
 
@@ -171,6 +171,61 @@ def test_a_campaign_of_drawn_parameters_has_a_sensitivity_plot_each(tmp_path, cl
     df = pd.read_parquet(tmp_path / "wind" / "results.parquet")
     assert {"disturbance.force_1", "disturbance.frequency"} <= set(df.columns)
     assert "sensitivity_disturbance_frequency.png" in (tmp_path / "wind" / "report.md").read_text()
+
+
+#: issue 11's SO(3) vehicle, the centre of realistic-so3's draws, and their truncation
+REALISTIC = {"tau_motor": (0.05, 0.03, 0.07), "mass_error": (0.1, 0.0, 0.2),
+             "inertia_error": (-0.1, -0.2, 0.0), "drag_xy": (0.1, 0.05, 0.15),
+             "drag_z": (0.05, 0.025, 0.075)}
+
+
+def test_the_campaign_realistic_so3_draws_the_vehicle_around_issue_11s(tmp_path, client):
+    s = spec.load("realistic-so3")
+    assert s.values == {"controller_variant": 1.0, "use_motor_limits": 1.0}
+    # the draws (no flight): normal around the vehicle, within two standard deviations
+    draws = [s.draw(i) for i in range(len(s.fixed), len(s.fixed) + 2000)]
+    for name, (centre, lo, hi) in REALISTIC.items():
+        x = np.array([d[name][0] for d in draws])
+        assert lo <= x.min() and x.max() <= hi, name
+        assert abs(np.median(x) - centre) < 0.05 * (hi - lo), name
+        assert 0.08 < np.std(x) / (hi - lo) < 0.25, name   # not a constant, not uniform
+    # four flights, 2 s: the special starts first, each on its drawn vehicle
+    small = spec.with_overrides(s, n=4, duration=2.0)
+    out = tmp_path / "real"
+    campaign.run(small, out, client=client, progress=False)
+    df = pd.read_parquet(out / "results.parquet")
+    assert set(REQUIRED) <= set(df.columns) and set(REALISTIC) <= set(df.columns)
+    assert list(df.label[:2]) == ["inverted about x, at rest", "inverted about y, at rest"]
+    assert (df.controller_variant == 1).all() and not df.nan.any()
+    assert np.isfinite(df[["height_lost", "final_error", "max_excursion"]]).all().all()
+    for r in df.to_dict("records"):
+        f = small.flight(r["flight"])
+        for name in REALISTIC:   # the row's value is the one its flight flew
+            assert f.scenario.params[name] == r[name]
+    for r in df.to_dict("records")[:2]:   # what flying it here gives, the motor lag in it
+        _same_flight(r, campaign.fly_one(small, r["flight"], 60.0))
+    log = flight.fly(small.flight(0).scenario, estimator="none", log_every=10)
+    assert log.loop == "c" and log.values["tau_motor"] == df.tau_motor[0]
+    assert (log.column("F_act_1")[0] == 0.0) and np.abs(log.column("F_1")
+                                                         - log.column("F_act_1")).max() > 0.1
+    summ = json.loads((out / "summary.json").read_text())
+    assert summ["campaign"] == "realistic-so3" and summ["flights"] == 4
+    assert {f"sensitivity_{n}.png" for n in REALISTIC} <= set(summ["figures"])
+    # --set fixes a drawn term for every flight: issue 11's vehicle itself
+    fixed = spec.with_overrides(s, n=8, sets={n: [c] for n, (c, _, _) in REALISTIC.items()})
+    for i in range(8):
+        p = fixed.flight(i).scenario.params
+        assert {n: p[n] for n in REALISTIC} == {n: c for n, (c, _, _) in REALISTIC.items()}
+    # with the sensors of the scenario realistic (biased gyro, 10 ms late attitude: the
+    # Python loop, sim.latency.DelayedEkf) the outcome has the EKF's attitude error
+    ekf = spec.with_overrides(s, n=1, duration=1.0, estimator=True,
+                              sets={"gyro_bias": [0.02], "attitude_latency": [0.01],
+                                    "ekf_gyro_bias": [1.0]})
+    r = campaign.fly_one(ekf, 0, 60.0)
+    assert 0.0 < r["ekf_attitude_rms_deg"] < 1.0 and not r["nan"]
+    p = ekf.flight(0).scenario.params
+    assert (p["attitude_latency"], p["attitude_source"]) == (0.01, 1)
+    assert r["tau_motor"] == p["tau_motor"]   # still drawn
 
 
 def test_resume_after_the_command_was_interrupted_or_killed(tmp_path):
@@ -476,4 +531,4 @@ def test_a_malformed_spec_file_exits_2_naming_line_and_key(tmp_path, capsys):
 def test_campaign_list(capsys):
     assert cli.main(["campaign", "--list"]) == 0
     text = capsys.readouterr().out
-    assert text.startswith("disturbance ") and "\nso3 " in text
+    assert text.startswith("disturbance ") and "\nso3 " in text and "\nrealistic-so3 " in text

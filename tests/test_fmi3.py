@@ -30,7 +30,9 @@ from mrpquad.model import params, plant, registry
 STATES = [s.name for s in plant.STATES]
 INPUTS = [s.name for s in plant.INPUTS]
 MOTORS = [s.name for s in plant.MOTORS]
-PAPER_X0 = dict(zip(STATES, [2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * math.pi, 0]))
+RIGID_BODY = [s.name for s in plant.RIGID_BODY]
+#: the paper's start, motors idle (F_act = 0)
+PAPER_X0 = dict(zip(STATES, [2, 2, 8, 0, 0, 0, 0, 1, 0, 0, 2 * math.pi, 0, 0, 0, 0, 0]))
 FMI3_FUNCTIONS = 75  # the FMI3_Export declarations of fmi3Functions.h
 
 
@@ -177,9 +179,15 @@ def test_capabilities(plant_fmu3, quadrotor_fmu3):
             for u in plant_fmu3.md.initialUnknowns}
     der = {u.variable.name: {d.name for d in u.dependencies} for u in plant_fmu3.md.derivatives}
     exposed = set(plant_fmu3.parameters)
-    assert init["der(v_z)"] - der["der(v_z)"] == {"m", "r", "g", "use_motor_limits"}
+    # the realistic vehicle's terms: the thrust from F_act or the command (tau_motor
+    # chooses), the true mass m (1 + mass_error), the drag on the velocity; the true
+    # inertia J_i (1 + inertia_error) in the rotation
+    lag = {"tau_motor"}
+    assert init["der(v_z)"] - der["der(v_z)"] == {"m", "r", "g", "use_motor_limits",
+                                                  "mass_error", "drag_xy", "drag_z"} | lag
     assert init["der(omega_1)"] - der["der(omega_1)"] == {"m", "d", "r", "g", "J_1", "J_2",
-                                                          "J_3", "use_motor_limits"}
+                                                          "J_3", "use_motor_limits",
+                                                          "inertia_error"} | lag
     assert all(not (d & exposed) for d in der.values())
 
 
@@ -255,8 +263,9 @@ def test_plant_simulates_as_the_fmi2_plant(plant_fmu, plant_fmu3, record_propert
         out[kind] = r3
     cs, me = out["CoSimulation"], out["ModelExchange"]
     t_cs, t_me = cs["time"], me["time"]
-    # the ME result has extra rows at the events: compare on the output grid
-    diff = max(float(np.abs(np.interp(t_cs, t_me, me[n]) - cs[n]).max()) for n in STATES)
+    # the ME result has extra rows at the events: compare on the output grid; the rigid
+    # body only: without motor lag CS sets F_act to the command held, ME keeps its start
+    diff = max(float(np.abs(np.interp(t_cs, t_me, me[n]) - cs[n]).max()) for n in RIGID_BODY)
     sigma = np.array([cs[f"sigma_{i}"] for i in "123"])
     flips = int(np.sum(np.einsum("ij,ij->j", sigma[:, 1:], sigma[:, :-1]) < 0))
     print(f"\nplant, 2 s: FMI 3.0 = FMI 2.0 bit for bit in CS and ME; ME (CVode, rtol "
@@ -269,7 +278,8 @@ def test_plant_simulates_as_the_fmi2_plant(plant_fmu, plant_fmu3, record_propert
 
 # ============================================================ exact derivatives
 def _random_point(rng):
-    x = np.concatenate([rng.normal(size=6), rng.uniform(-0.9, 0.9, 3), rng.normal(size=3) * 3])
+    x = np.concatenate([rng.normal(size=6), rng.uniform(-0.9, 0.9, 3), rng.normal(size=3) * 3,
+                        rng.uniform(0.0, 3.0, 4)])   # ..., F_act
     u = np.concatenate([rng.uniform(0.2, 3.0, 4), rng.normal(size=6) * 0.2])
     return x, u
 
@@ -320,9 +330,9 @@ def test_directional_and_adjoint_derivatives_are_casadis_jacobian(plant_fmu3, re
             eye = np.column_stack([run.fmu.getDirectionalDerivative(vr_s, [k], [1.0])
                                    for k in vr_k])
             assert np.array_equal(eye, np.eye(plant.NX, len(vr_k)))
-            assert np.array_equal(np.array(run.fmu.getAdjointDerivative(vr_s, vr_k, w[:12],
+            assert np.array_equal(np.array(run.fmu.getAdjointDerivative(vr_s, vr_k, w[:plant.NX],
                                                                         len(vr_k))),
-                                  np.concatenate([w[:12], np.zeros(plant.NU)]))
+                                  np.concatenate([w[:plant.NX], np.zeros(plant.NU)]))
             assert not run.errors()
         finally:
             run.close()
@@ -467,10 +477,10 @@ def test_null_pointer_is_refused_with_a_message(null_results, identifier, kind, 
     assert any(arg in m and "NULL" in m for m in errors), errors
 
 
-ME_ONLY = {"fmi3GetContinuousStates": ("buf", 12), "fmi3GetNominalsOfContinuousStates": ("buf", 12),
-           "fmi3GetEventIndicators": ("buf", 0), "fmi3GetContinuousStateDerivatives": ("buf", 12),
+ME_ONLY = {"fmi3GetContinuousStates": ("buf", plant.NX), "fmi3GetNominalsOfContinuousStates": ("buf", plant.NX),
+           "fmi3GetEventIndicators": ("buf", 0), "fmi3GetContinuousStateDerivatives": ("buf", plant.NX),
            "fmi3EnterContinuousTimeMode": (), "fmi3SetTime": (0.0,),
-           "fmi3SetContinuousStates": ("buf", 12),
+           "fmi3SetContinuousStates": ("buf", plant.NX),
            "fmi3CompletedIntegratorStep": (True, "bool", "bool"),
            "fmi3GetNumberOfContinuousStates": ("size",),
            "fmi3GetNumberOfEventIndicators": ("size",)}
@@ -484,7 +494,7 @@ def test_model_exchange_functions_are_refused_on_cosimulation_instances(
     api = fmu3_harness.Fmi3Api(fmu3_harness.binary(f))
     for fn, args in ME_ONLY.items():
         c, messages, cb = fmu3_harness.raw_instance(api, f, "CS", stage)
-        call = [(ctypes.c_double * 12)() if a == "buf" else
+        call = [(ctypes.c_double * plant.NX)() if a == "buf" else
                 ctypes.byref(ctypes.c_bool()) if a == "bool" else
                 ctypes.byref(ctypes.c_size_t()) if a == "size" else a for a in args]
         status = getattr(api, fn)(c, *call)
@@ -661,9 +671,13 @@ def test_reverse_mode_and_parameter_direction_against_finite_differences():
     ode, vjp, jvp_p = (registry.get(n) for n in ("plant_ode", "plant_ode_vjp",
                                                  "plant_ode_jvp_p"))
     rng = np.random.default_rng(17)
-    for _ in range(10):
+    realistic = {"tau_motor": 0.04, "drag_xy": 0.1, "drag_z": 0.05, "mass_error": 0.1,
+                 "inertia_error": -0.1}
+    for trial in range(10):
         x, u = _random_point(rng)
-        p = np.asarray(params.vector({"use_motor_limits": 0}), float)
+        # every other point on the realistic vehicle (motor lag, drag, model error)
+        p = np.asarray(params.vector({"use_motor_limits": 0, **(realistic if trial % 2
+                                                                 else {})}), float)
         z = np.concatenate([x, u, p])
         n = (plant.NX, plant.NU)
 
@@ -674,6 +688,13 @@ def test_reverse_mode_and_parameter_direction_against_finite_differences():
         J = np.column_stack([(f(z + e) - f(z - e)) / (2 * s)
                              for e, s in ((np.eye(z.size)[j] * steps[j], steps[j])
                                           for j in range(z.size))])
+        lag = n[0] + n[1] + params.INDEX["tau_motor"]
+        if z[lag] == 0.0:
+            # tau_motor = 0 is the switch of the lag (thrust = command, below it the same
+            # branch; above it the thrust is F_act): the exact derivative is the branch's
+            # own, the backward difference
+            e = np.eye(z.size)[lag] * steps[lag]
+            J[:, lag] = (f(z) - f(z - e)) / steps[lag]
         w, dp = rng.normal(size=plant.NX), rng.normal(size=params.NP) * np.abs(p)
         bars = np.concatenate([np.asarray(b).ravel() for b in vjp(x, u, p, w)])
         tol = 1e-6 * (1 + np.abs(J).max())

@@ -474,12 +474,15 @@ def test_a_start_spinning_in_yaw_is_handed_over_without_swinging_out(record_prop
     rate is small too, and the nominal law holds the heading it begins with instead of
     turning back through ~180 deg to the minimal rotation's (which through the lag
     swung the vehicle out to 75 deg and lost 0.52 m; the ideal vehicle: 0.003 m)."""
-    from mrpquad.sim import robustness
+    from mrpquad.sim import spec
     sigma0 = [0.031143498, 0.200977012, 0.294897509]
     omega0 = [2.109439430, 1.016262226, 5.620746225]
-    sc = robustness._hover_scenario(np.array(sigma0), np.array(omega0), 5.0,
-                                    robustness.study_parameters(
-                                        {**VEHICLE, "controller_variant": 1}))
+    # the flight of the campaign realistic-so3 with this start and issue 11's vehicle
+    s = spec.with_overrides(spec.load("realistic-so3"), n=1, duration=5.0,
+                            sets={"sigma": sigma0, "omega": omega0,
+                                  **{k: [v] for k, v in VEHICLE.items()}})
+    sc = s.flight(0).scenario
+    assert {k: sc.params[k] for k in V1} == V1
     log = flight.fly(sc, with_estimator=False)
     lost = 10.0 - log.column("p_z").min()
     record_property("height lost", lost)

@@ -2,7 +2,8 @@
 
 :func:`run` drives the same FMU instance (fmpy's, through the FMU's own
 ``fmi2SetReal``/``fmi2GetReal``/``fmi2DoStep``) and the same generated
-estimator function (``mrpquad_estimator_sample``, through its CasADi calling
+estimator function (``mrpquad_estimator_sample``, or ``mrpquad_estimator_bias_sample``
+with the gyro bias in the filter's state, through its CasADi calling
 convention) as the loop of :func:`sim.flight.fly`, in the same order on the
 same buffers (the ports' values), from ``mrpquad_flight_loop_run`` in
 libmrpquad (``codegen/c/flight_loop.c``).  The loop in Python stays the
@@ -244,7 +245,8 @@ def run(sim, inp, out, states, *, n: int, h: float, rows: Callable, estimator: E
             what = f"fmi2DoStep at t = {k * h:.6g}"
         exc = sim._fail(what, L.fmi_status)
     elif status == ESTIMATOR_ERROR:
-        exc = RuntimeError("mrpquad_estimator_sample returned an error")
+        exc = RuntimeError("the estimator (mrpquad_estimator_sample or "
+                           "mrpquad_estimator_bias_sample) returned an error")
     else:
         y = out.values
         exc = FlightDiverged(divergence_message(y[i_p:i_p + 3], k * h))

@@ -187,7 +187,7 @@ def ensure_built(build: Path | None = None, announce: bool = True) -> Path:
     with _lock(build):
         if not is_built(build):  # another process may have built it meanwhile
             if announce:
-                print(f"mrpquad: building the FMUs into {build} (about 15 s, once)",
+                print(f"mrpquad: building the FMUs into {build} (10-30 s, once)",
                       file=sys.stderr)
             build_all(build=build, regenerate=False)
     return build

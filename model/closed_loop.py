@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-from . import control, controller, plant
+from . import baseline_px4, control, controller, plant
 from .signals import Layout
 from .symbols import Symbols
 
@@ -62,9 +62,9 @@ def rate_loop_rates(P: Symbols):
     xc = controller.STATES.assemble(z_d=zero, z_tau=zero, sigma_c=zero, sigma_c_dot=zero,
                                     int_sigma_e=zero, delta_omega_0=zero,
                                     F_hat=ca.SX.zeros(4), heading=0, recovery_latch=0,
-                                    initialised=1)
-    u = INPUTS.assemble(p_d=zero, v_d=zero, a_d=zero, sigma_hat=zero, omega_hat=omega,
-                        d=zero, tau_d=zero)
+                                    initialised=1, **baseline_px4.rest_state())
+    u = INPUTS.assemble(p_d=zero, v_d=zero, a_d=zero, j_d=zero, s_d=zero, sigma_hat=zero,
+                        omega_hat=omega, d=zero, tau_d=zero)
     F, _, _ = control_sample(xc, x, u, P, ca.SX(1e-3))  # F does not depend on h
     # the rigid body under the thrust commanded (the true inertia): the sample-and-hold
     # bound of an instantaneous actuator; a motor lag, where there is one, filters the

@@ -41,11 +41,17 @@ PAIR_TIE_TOLERANCE = 1e-9
 MOTOR_PAIRS = ((0, 1), (1, 2), (2, 3), (3, 0))
 
 #: The reference of the outer loop (Eq 33-38): desired position, velocity and
-#: acceleration (``a_d = v_d_dot``) in the inertial frame.
+#: acceleration (``a_d = v_d_dot``) in the inertial frame; and its jerk and snap,
+#: which the paper's laws do not use and Lee et al.'s exact desired rate and
+#: angular acceleration need (:mod:`model.baseline_lee`).
 REFERENCE = Layout(
     vector("p_d", "xyz", "m", "desired position, inertial frame"),
     vector("v_d", "xyz", "m/s", "desired velocity, inertial frame"),
     vector("a_d", "xyz", "m/s2", "desired acceleration (feed-forward of Eq 38), inertial frame"),
+    vector("j_d", "xyz", "m/s3", "desired jerk (a_d_dot; used by the geometric baseline's "
+           "exact desired rate), inertial frame"),
+    vector("s_d", "xyz", "m/s4", "desired snap (j_d_dot; used by the geometric baseline's "
+           "exact desired angular acceleration), inertial frame"),
     label="reference")
 
 

@@ -13,13 +13,13 @@ are :class:`model.signals.Layout`\\ s: every part is read and every vector
 assembled by name.
 
 Dependencies run one way: ``mrp -> plant -> observer, control, variant ->
-controller -> closed_loop``.
+baselines -> controller -> closed_loop``.
 """
 from __future__ import annotations
 
 import casadi as ca
 
-from . import control, mrp, observer, plant, variant
+from . import baseline_px4, baselines, control, mrp, observer, plant, variant
 from .signals import Layout, scalar, vector
 from .symbols import Symbols
 
@@ -40,6 +40,7 @@ STATES = Layout(
            "(Section VI)"),
     scalar("initialised", "1", "0 before the first step; the first step starts the "
            "observers and the command filter from the measurements"),
+    *baseline_px4.STATES.fields,
     label="controller state")
 
 #: The states integrated over a step by one RK4 step (the rest are held or set).
@@ -61,7 +62,8 @@ OUTPUTS = Layout(
     vector("d_hat", "xyz", "N", "estimated force disturbance in the inertial frame (Eq 28)"),
     vector("tau_d_hat", "123", "N.m", "estimated torque disturbance in the body frame "
            "(Eq 32)"),
-    vector("sigma_c", "123", "1", "commanded attitude used in this step (Eq 51)"),
+    vector("sigma_c", "123", "1", "commanded attitude used in this step (Eq 51); with "
+           "controller_variant 2 or 3 the baseline's desired attitude"),
     scalar("phi", "deg", "tilt of the body z axis from the inertial z axis (Eq 65)"),
     scalar("recovery", "1", "1 while the up-down recovery of Section VI is active"),
     vector("tau_act", "123", "N.m", "control torque the motors give from this point on by "
@@ -82,7 +84,8 @@ def start():
     zero = [0.0, 0.0, 0.0]
     return STATES.assemble(z_d=zero, z_tau=zero, sigma_c=zero, sigma_c_dot=zero,
                            int_sigma_e=zero, delta_omega_0=zero, F_hat=[0.0] * 4,
-                           heading=0.0, recovery_latch=1.0, initialised=0.0)
+                           heading=0.0, recovery_latch=1.0, initialised=0.0,
+                           **{n: zero for n in baseline_px4.STATES.field_names})
 
 
 def _continuous_rhs(xs, v, sigma, omega, f_B, tau, target, integrate, P: Symbols):
@@ -116,7 +119,8 @@ def _start_state(xc, p, v, omega, ref, P: Symbols):
         z_tau=observer.torque_observer_start(omega, P),
         sigma_c=sigma_d, sigma_c_dot=ca.SX.zeros(3), int_sigma_e=ca.SX.zeros(3),
         delta_omega_0=STATES.get(xc, "delta_omega_0"), F_hat=STATES.get(xc, "F_hat"),
-        heading=STATES.get(xc, "heading"), recovery_latch=1, initialised=0)
+        heading=STATES.get(xc, "heading"), recovery_latch=1, initialised=0,
+        **baseline_px4.start_state(v, omega))
 
 
 def _switch_command(sigma_c, sigma_c_dot):
@@ -175,7 +179,12 @@ def step(xc, x, est, ref, P: Symbols, h):
     first step while ``phi > cone_angle`` until the hand-over conditions hold)
     and the priority allocation; both are evaluated and selected by
     ``ca.if_else``, so with ``controller_variant = 0`` the result is the
-    paper's, bit for bit, and no new controller state is needed; (10) the
+    paper's, bit for bit, and no new controller state is needed; with
+    ``controller_variant = 2`` or ``3`` the baseline of :mod:`model.baselines`
+    (Lee et al.'s geometric law or the PX4-style cascade, allocated as
+    ``baseline_allocation`` says) replaces (7)-(9), selected the same way, with
+    no recovery, its desired attitude as the output ``sigma_c`` and the cascade's
+    integrators and filters updated from the applied torque; (10) the
     :data:`INTEGRATED` states are integrated over h by ONE classical RK4 step
     with the sampled measurements, sigma_d (filter input) and the applied wrench
     held; (11) shadow switch of sigma_c (:func:`_switch_command`); latch :=
@@ -262,6 +271,13 @@ def step(xc, x, est, ref, P: Symbols, h):
     use_v = P.controller_variant > 0.5
     active = ca.if_else(use_v, active_v, active_paper)
     F = ca.if_else(use_v, F_v, F_paper)
+
+    # the baselines (controller_variant = 2, 3; model/baselines.py): no recovery law
+    xb = {n: xs[n] for n in baseline_px4.STATES.field_names}
+    base = baselines.command(p, v, sigma, omega, ref, d_hat, tau_d_hat, xb, P)
+    use_b = baselines.selected(P)
+    active = ca.if_else(use_b, 0, active)
+    F = ca.if_else(use_b, base.F, F)
     F_cmd = plant.limit_motors(F, P)
     f_B_app, tau_app = plant.wrench(F_cmd, P)
 
@@ -283,10 +299,12 @@ def step(xc, x, est, ref, P: Symbols, h):
                               sigma_c_dot=s_cd_next, int_sigma_e=y.int_sigma_e,
                               delta_omega_0=d_omega_0,
                               F_hat=plant.motor_thrust(xs.F_hat, F_cmd, h, P),
-                              heading=heading, recovery_latch=active, initialised=1)
+                              heading=heading, recovery_latch=active, initialised=1,
+                              **baselines.next_state(base, tau_app, xb, v, omega, P, h))
     # the torque just after t_k: with lag the motors' (continuous) thrust, F_hat; without
     # it the new command itself (the thrust jumps to it at t_k)
     _, tau_act = plant.wrench(ca.if_else(plant.has_motor_lag(P), xs.F_hat, F_cmd), P)
     out = OUTPUTS.assemble(f_B=f_B_app, tau=tau_app, d_hat=d_hat, tau_d_hat=tau_d_hat,
-                           sigma_c=s_c, phi=phi, recovery=active, tau_act=tau_act)
+                           sigma_c=ca.if_else(use_b, base.sigma_d, s_c), phi=phi,
+                           recovery=active, tau_act=tau_act)
     return F_cmd, xc_next, out

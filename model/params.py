@@ -320,8 +320,11 @@ PARAMS: tuple[Param, ...] = (
     # --- the limits-aware variant (issue 5, model/variant.py), Quadrotor FMU only ----
     Param("controller_variant", 0, "1",
           "0: the paper's laws as printed; 1: the limits-aware variant (priority "
-          "allocation, flip-and-brake recovery, retuned attitude gains; model/variant.py)",
-          "controller", "project choice (issue 5)", **_SWITCH),
+          "allocation, flip-and-brake recovery, retuned attitude gains; model/variant.py); "
+          "2: the geometric tracking controller on SE(3) of Lee, Leok and McClamroch "
+          "(CDC 2010; model/baseline_lee.py); 3: a PX4-style cascade (model/baseline_px4.py)",
+          "controller", "project choice (issues 5 and 13)", type="Integer", lower=0,
+          upper=3),
     # Retuned attitude loop.  Linearised about sigma_e = 0 (sigma_e ~ angle/4,
     # sigma_e_dot = delta_omega/4) Eq 63 gives per body axis i
     # J_i angle'' + Q_i angle' + K_r/4 angle = 0: natural frequency sqrt(K_r/(4 J_i)),
@@ -446,6 +449,143 @@ PARAMS: tuple[Param, ...] = (
           "controller", "project choice (issue 5): see model/params.py",
           lower=0.0, upper=5.0),
 )
+
+
+def _baseline_rows(table: tuple[Param, ...]) -> tuple[Param, ...]:
+    """The baselines' rows (issue 13; model/baseline_lee.py, model/baseline_px4.py).
+
+    Lee's gains are derived from the defaults above (one source): the same
+    closed-loop bandwidths as the limits-aware variant.  Linearised at hover,
+    Lee's law makes the position error obey ``m e'' + k_v e' + k_x e = 0`` and
+    the attitude error ``J_i e_R'' + k_Omega e_R' + k_R e_R = 0`` on each body
+    axis (the exact feed-forward of Omega_d cancels the coupling; tested on the
+    Jacobian of the closed loop).  The variant's outer loop (Eq 38) linearised is
+    ``e'' = -lambda_1 K_p e - lambda_2 K_d e'`` (poles -1.73 and -5.77 1/s), so
+    ``k_x = m lambda_1 K_p = 4.29 N/m`` and ``k_v = m lambda_2 K_d = 3.22 N s/m``
+    give the same poles; its attitude loop has the natural frequency
+    ``att_bandwidth`` (20 rad/s) and the damping ``att_damping`` (0.9) on the
+    slower tilt axis, so the scalar gains of Lee's law are ``k_R = w^2 J_t =
+    1.99 N m`` and ``k_Omega = 2 zeta w J_t = 0.18 N m s`` with ``J_t =
+    max(J_1, J_2)``: pitch 20 rad/s at 0.9, roll 21.7 rad/s at 0.98, yaw 15.1
+    rad/s at 0.68 (Lee's gains are scalars, as published).
+
+    The PX4-style cascade takes PX4's default gains (mc_pos_control,
+    mc_att_control, mc_rate_control of the v1.14 series): the position and
+    velocity gains are accelerations per error (m/s2 per m/s, ...), the attitude
+    gains rates per error, so they carry over unchanged; the rate-loop gains act
+    on the normalised torque, which is scaled to this vehicle by its largest
+    torque about each axis (the motor box: 2 d F_max about x and y, 2 c F_max
+    about z; model/baseline_px4.py), and the normalised thrust by its largest
+    thrust r m g (hover at 1/r).
+    """
+    d = {p.name: p.default for p in table}
+    J_t = max(d["J_1"], d["J_2"])
+    w, zeta = d["att_bandwidth"], d["att_damping"]
+    lee = "Lee et al. 2010, tuned here: see model/params.py (_baseline_rows)"
+    px4 = "PX4 default (v1.14 series): see model/params.py (_baseline_rows)"
+    return (
+        # --- both baselines -------------------------------------------------------
+        Param("baseline_allocation", 1, "1",
+              "baselines (controller_variant 2, 3): 1: the priority allocation of the "
+              "limits-aware variant (model/variant.py); 0: M^-1 and the per-motor clip, "
+              "as the paper's law", "controller", "project choice (issue 13)", **_SWITCH),
+        Param("baseline_ndo", 0, "1",
+              "baselines: 1: the disturbance observers' estimates d_hat, tau_d_hat are fed "
+              "forward (force into the thrust vector, torque into the torque); 0: not used",
+              "controller", "project choice (issue 13)", **_SWITCH),
+        Param("baseline_heading", 0.0, "deg",
+              "baselines: desired heading psi_d, the body x axis pointed at "
+              "(cos psi_d, sin psi_d, 0) (Lee's b1d; PX4's yaw setpoint)",
+              "controller", "project choice (issue 13): Lee's examples use b1d = e1",
+              lower=-180.0, upper=180.0),
+        # --- Lee, Leok, McClamroch 2010 (controller_variant = 2) ------------------
+        Param("lee_k_x", d["m"] * d["lambda_1"] * d["K_p"], "N/m",
+              "Lee: position gain k_x of f = (-k_x e_x - k_v e_v + m g e3 + m a_d) . R e3",
+              "controller", lee, **_POS),
+        Param("lee_k_v", d["m"] * d["lambda_2"] * d["K_d"], "N.s/m",
+              "Lee: velocity gain k_v of the thrust law", "controller", lee, **_POS),
+        Param("lee_k_R", w ** 2 * J_t, "N.m",
+              "Lee: attitude gain k_R of M = -k_R e_R - k_Omega e_Omega + ...",
+              "controller", lee, **_POS),
+        Param("lee_k_Omega", 2 * zeta * w * J_t, "N.m.s",
+              "Lee: angular-velocity gain k_Omega of the torque law", "controller", lee,
+              **_POS),
+        # --- PX4-style cascade (controller_variant = 3) ---------------------------
+        Param("px4_pos_p_xy", 0.95, "1/s", "PX4: horizontal position gain (MPC_XY_P), "
+              "velocity per position error", "controller", px4, **_POS),
+        Param("px4_pos_p_z", 1.0, "1/s", "PX4: vertical position gain (MPC_Z_P)",
+              "controller", px4, **_POS),
+        Param("px4_vel_p_xy", 1.8, "1/s", "PX4: horizontal velocity gain "
+              "(MPC_XY_VEL_P_ACC), acceleration per velocity error", "controller", px4,
+              **_POS),
+        Param("px4_vel_i_xy", 0.4, "1/s2", "PX4: horizontal velocity integral gain "
+              "(MPC_XY_VEL_I_ACC)", "controller", px4, lower=0.0),
+        Param("px4_vel_d_xy", 0.2, "1", "PX4: horizontal velocity derivative gain "
+              "(MPC_XY_VEL_D_ACC), acceleration per measured acceleration", "controller",
+              px4, lower=0.0),
+        Param("px4_vel_p_z", 4.0, "1/s", "PX4: vertical velocity gain (MPC_Z_VEL_P_ACC)",
+              "controller", px4, **_POS),
+        Param("px4_vel_i_z", 2.0, "1/s2", "PX4: vertical velocity integral gain "
+              "(MPC_Z_VEL_I_ACC)", "controller", px4, lower=0.0),
+        Param("px4_vel_d_z", 0.0, "1", "PX4: vertical velocity derivative gain "
+              "(MPC_Z_VEL_D_ACC)", "controller", px4, lower=0.0),
+        Param("px4_vel_max_xy", 12.0, "m/s", "PX4: largest horizontal velocity setpoint "
+              "(MPC_XY_VEL_MAX)", "controller", px4, **_POS),
+        Param("px4_vel_max_up", 3.0, "m/s", "PX4: largest climb rate setpoint "
+              "(MPC_Z_VEL_MAX_UP)", "controller", px4, **_POS),
+        Param("px4_vel_max_down", 1.5, "m/s", "PX4: largest descent rate setpoint "
+              "(MPC_Z_VEL_MAX_DN)", "controller", px4, **_POS),
+        Param("px4_veld_cutoff", 5.0, "Hz", "PX4: cut-off of the first-order low-pass "
+              "whose derivative is the velocity derivative of the D term (MPC_VELD_LP)",
+              "controller", px4, **_POS),
+        Param("px4_tilt_max", 45.0, "deg", "PX4: largest tilt of the thrust setpoint "
+              "(MPC_TILTMAX_AIR)", "controller", px4, lower=0.0, upper=89.0,
+              lower_open=True),
+        Param("px4_thr_min", 0.12, "1", "PX4: least vertical component of the normalised "
+              "thrust setpoint (MPC_THR_MIN; 1 is r m g)", "controller", px4,
+              lower=0.0, upper=1.0, lower_open=True),
+        Param("px4_thr_max", 1.0, "1", "PX4: largest normalised thrust (MPC_THR_MAX)",
+              "controller", px4, lower=0.0, upper=1.0, lower_open=True),
+        Param("px4_att_p_rp", 6.5, "1/s", "PX4: roll and pitch attitude gain (MC_ROLL_P, "
+              "MC_PITCH_P), rate per attitude error", "controller", px4, **_POS),
+        Param("px4_att_p_yaw", 2.8, "1/s", "PX4: yaw attitude gain (MC_YAW_P)",
+              "controller", px4, **_POS),
+        Param("px4_yaw_weight", 0.4, "1", "PX4: share of the yaw error kept after the "
+              "reduced attitude (MC_YAW_WEIGHT; Brescianini et al. 2013)", "controller", px4,
+              lower=0.0, upper=1.0, lower_open=True),
+        Param("px4_rate_max_rp", 220.0, "deg/s", "PX4: largest roll and pitch rate "
+              "setpoint (MC_ROLLRATE_MAX, MC_PITCHRATE_MAX)", "controller", px4, **_POS),
+        Param("px4_rate_max_yaw", 200.0, "deg/s", "PX4: largest yaw rate setpoint "
+              "(MC_YAWRATE_MAX)", "controller", px4, **_POS),
+        Param("px4_rate_p_rp", 0.15, "s/rad", "PX4: roll and pitch rate gain "
+              "(MC_ROLLRATE_P), normalised torque per rate error", "controller", px4, **_POS),
+        Param("px4_rate_i_rp", 0.2, "1/rad", "PX4: roll and pitch rate integral gain "
+              "(MC_ROLLRATE_I)", "controller", px4, lower=0.0),
+        Param("px4_rate_d_rp", 0.003, "s2/rad", "PX4: roll and pitch rate derivative gain "
+              "(MC_ROLLRATE_D), on the measured angular acceleration", "controller", px4,
+              lower=0.0),
+        Param("px4_rate_ff_rp", 0.0, "s/rad", "PX4: roll and pitch rate feed-forward "
+              "(MC_ROLLRATE_FF), normalised torque per rate setpoint", "controller", px4,
+              lower=0.0),
+        Param("px4_rate_int_lim_rp", 0.3, "1", "PX4: roll and pitch rate integrator limit "
+              "(MC_RR_INT_LIM), normalised torque", "controller", px4, lower=0.0),
+        Param("px4_rate_p_yaw", 0.2, "s/rad", "PX4: yaw rate gain (MC_YAWRATE_P)",
+              "controller", px4, **_POS),
+        Param("px4_rate_i_yaw", 0.1, "1/rad", "PX4: yaw rate integral gain (MC_YAWRATE_I)",
+              "controller", px4, lower=0.0),
+        Param("px4_rate_d_yaw", 0.0, "s2/rad", "PX4: yaw rate derivative gain "
+              "(MC_YAWRATE_D)", "controller", px4, lower=0.0),
+        Param("px4_rate_ff_yaw", 0.0, "s/rad", "PX4: yaw rate feed-forward "
+              "(MC_YAWRATE_FF)", "controller", px4, lower=0.0),
+        Param("px4_rate_int_lim_yaw", 0.3, "1", "PX4: yaw rate integrator limit "
+              "(MC_YR_INT_LIM)", "controller", px4, lower=0.0),
+        Param("px4_dgyro_cutoff", 30.0, "Hz", "PX4: cut-off of the first-order low-pass "
+              "whose derivative is the angular acceleration of the D term "
+              "(IMU_DGYRO_CUTOFF)", "controller", px4, **_POS),
+    )
+
+
+PARAMS += _baseline_rows(PARAMS)
 
 #: Parameter names in vector order.
 NAMES: tuple[str, ...] = tuple(p.name for p in PARAMS)

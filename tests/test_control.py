@@ -17,7 +17,7 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.spatial.transform import Rotation
 
-from mrpquad.model import control, controller, mrp, observer, params, plant
+from mrpquad.model import baseline_px4, control, controller, mrp, observer, params, plant
 from mrpquad.model.symbols import symbols
 
 E3 = np.array([0.0, 0.0, 1.0])
@@ -100,7 +100,7 @@ def fns():
 
 
 def step(xc, x, ref=None, est=None, p=None, h=1e-3):
-    ref = np.zeros(9) if ref is None else ref
+    ref = np.zeros(len(control.REFERENCE)) if ref is None else ref
     est = np.zeros(6) if est is None else est
     p = pvec() if p is None else p
     F, xn, out = fns()["step"](xc, x, est, ref, p, h)
@@ -117,7 +117,10 @@ def random_sigma(rng, n):
 # layout
 # --------------------------------------------------------------------------
 def test_layout_and_start_state():
-    assert len(XC.names) == len(XC) == len(controller.start()) == 25
+    # the paper's and the variant's 25 (with the motor model F_hat and the held heading),
+    # the PX4-style cascade's 12 (model/baseline_px4.py)
+    assert len(XC.names) == len(XC) == len(controller.start()) == 25 + 12
+    assert XC.names[25:] == baseline_px4.STATES.names
     # the controller's motor model starts at idle, as the plant's motors do by default
     assert_allclose(XC.get(controller.start(), "F_hat"), 0.0)
     assert controller.OUTPUTS.names == (
@@ -146,7 +149,7 @@ def test_desired_attitude_aligns_body_z_with_U_t():
     m, g = DEFAULTS["m"], DEFAULTS["g"]
     for k in range(300):
         p, v = rng.normal(0, 5, 3), rng.normal(0, 3, 3)
-        ref = rng.normal(0, 4, 9)
+        ref = rng.normal(0, 4, len(control.REFERENCE))
         d_hat = rng.normal(0, 3, 3) * (k % 3 == 0) * 5  # some large, some zero
         U, fB, sd = (col(a) for a in f(p, v, ref, d_hat, pv))
         assert np.all(np.isfinite(sd)) and np.linalg.norm(sd) <= 1 + 1e-12
@@ -154,7 +157,7 @@ def test_desired_attitude_aligns_body_z_with_U_t():
         assert_allclose(n, U / np.linalg.norm(U), atol=1e-12)
         assert_allclose(fB[0], m * np.linalg.norm(U), rtol=1e-14)
         # the tanh terms bound the feedback part by lambda_1 + lambda_2 per axis
-        base = g * E3 - d_hat / m + ref[6:9]
+        base = g * E3 - d_hat / m + control.REFERENCE.get(ref, "a_d")
         assert np.all(np.abs(U - base) <= DEFAULTS["lambda_1"] + DEFAULTS["lambda_2"] + 1e-12)
 
 
@@ -163,7 +166,7 @@ def test_desired_attitude_degenerate_thrust_is_finite():
     g = DEFAULTS["g"]
     # a_d = -g e3 at zero error: U_t = 0;  a_d = -2 g e3: U_t straight down
     for az in (-g, -2 * g):
-        U, fB, sd = (col(a) for a in f(np.zeros(3), np.zeros(3), np.r_[0, 0, 0, 0, 0, 0, 0, 0, az],
+        U, fB, sd = (col(a) for a in f(np.zeros(3), np.zeros(3), np.r_[0, 0, 0, 0, 0, 0, 0, 0, az, np.zeros(6)],
                                        np.zeros(3), pvec()))
         assert np.all(np.isfinite(sd)) and np.isfinite(fB)
         if az == -2 * g:
@@ -182,7 +185,10 @@ def test_thrust_margin_guarantees_upward_thrust():
     worst = np.inf
     for _ in range(300):
         p, v = rng.normal(0, 1e3, 3), rng.normal(0, 1e3, 3)  # saturates the tanh
-        ref = np.r_[np.zeros(6), rng.normal(0, 1, 2), rng.uniform(-a_bound, a_bound)]
+        ref = control.REFERENCE.assemble(
+            p_d=np.zeros(3), v_d=np.zeros(3),
+            a_d=np.r_[rng.normal(0, 1, 2), rng.uniform(-a_bound, a_bound)],
+            j_d=np.zeros(3), s_d=np.zeros(3))
         d = np.r_[rng.normal(0, 5, 2), rng.uniform(-d_bound, d_bound)]
         worst = min(worst, col(f(p, v, ref, d, pv)[0])[2])
     assert worst > 0
@@ -209,9 +215,10 @@ def test_command_filter_step_response_through_step(zeta, omega_n):
     h, g = 1e-3, DEFAULTS["g"]
     # L tiny: d_hat stays 0, so U_t = g e3 + a_d and sigma_d are constant
     pv = pvec(zeta=zeta, omega_n=omega_n, L=1e-12, use_recovery=0)
-    ref = np.r_[0, 0, 5, 0, 0, 0, 3.0, -2.0, 0]
+    ref = control.REFERENCE.assemble(p_d=[0, 0, 5], v_d=np.zeros(3), a_d=[3.0, -2.0, 0],
+                                     j_d=np.zeros(3), s_d=np.zeros(3))
     x = np.r_[0, 0, 5, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-    U = g * E3 + ref[6:9]
+    U = g * E3 + control.REFERENCE.get(ref, "a_d")
     a = U / np.linalg.norm(U)
     sd = np.cross(E3, a) / (1 + a[2] + np.sqrt(2 * (1 + a[2])))  # any MRP with R^T e3 = a
     assert_allclose(Rotation.from_mrp(sd).as_matrix() @ E3, a, atol=1e-14)
@@ -486,7 +493,7 @@ def test_integral_is_continuous_across_a_sigma_e_switch():
         s = n * np.tan(np.radians(ang) / 4)
         s = s if s @ s <= 1 else -s / (s @ s)
         x = np.r_[np.zeros(3), np.zeros(3), s, np.zeros(3)]
-        _, xn, _, _ = step(xc, x, np.r_[np.zeros(9)], p=pv, h=h)
+        _, xn, _, _ = step(xc, x, np.zeros(len(control.REFERENCE)), p=pv, h=h)
         seen.append((XC.get(xn, "int_sigma_e") - XC.get(xc, "int_sigma_e")) / h)  # ~ sigma_e
     # the integrand flipped sign (sigma_e ~ +n before, ~ -n after) ...
     assert seen[0][1] > 0.99 and seen[1][1] < -0.99
@@ -512,13 +519,15 @@ def test_step_is_independent_of_the_mrp_set():
         xc = XC.assemble(z_d=obs[:3], z_tau=obs[3:], sigma_c=s_c, sigma_c_dot=s_cd,
                          int_sigma_e=pid[:3], delta_omega_0=pid[3:],
                          F_hat=rng.uniform(0, QUARTER, 4), heading=rng.uniform(-3, 3),
-                         recovery_latch=0.0,
-                         initialised=1.0)
-        ref = rng.normal(0, 1, 9)
-        F0, _, o0, _ = step(xc, x, ref)
+                         recovery_latch=0.0, initialised=1.0,
+                         **baseline_px4.STATES.split(rng.normal(0, 0.1, len(baseline_px4.STATES))))
+        ref = rng.normal(0, 1, len(control.REFERENCE))
         x_sh = plant.RIGID_BODY.replace(x, sigma=-s / (s @ s))
-        F1, _, o1, _ = step(xc, x_sh, ref)
-        assert_allclose(F1, F0, rtol=1e-9, atol=1e-9)
+        for variant in range(4):   # the paper's law, the variant and both baselines
+            pv = pvec(controller_variant=variant)
+            F0, _, o0, _ = step(xc, x, ref, p=pv)
+            F1, _, o1, _ = step(xc, x_sh, ref, p=pv)
+            assert_allclose(F1, F0, rtol=1e-9, atol=1e-9)
         xc_rest = XC.replace(xc, sigma_c_dot=0.0)
         xc_sh = XC.replace(xc_rest, sigma_c=-s_c / (s_c @ s_c))
         F2, _, _, _ = step(xc_sh, x, ref, p=slow)
@@ -535,7 +544,7 @@ def test_sigma_c_switch_preserves_commanded_rate():
                     sigma_c=[0.0, 0.0, 0.999], sigma_c_dot=[3.0, -2.0, 5.0])  # leaving the ball
     x = np.r_[np.zeros(6), 0.0, 0.0, 0.9, np.zeros(3)]
     h = 1e-3
-    _, xn, _, _ = step(xc, x, np.zeros(9), p=pv, h=h)
+    _, xn, _, _ = step(xc, x, np.zeros(len(control.REFERENCE)), p=pv, h=h)
     sc_n, scd_n = XC.get(xn, "sigma_c"), XC.get(xn, "sigma_c_dot")
     assert sc_n @ sc_n <= 1
     assert sc_n[2] < 0  # switched: the shadow of ~ +e3 is ~ -e3
@@ -683,20 +692,24 @@ def test_step_is_finite_for_any_attitude_and_spin():
         if k < len(special):
             w = np.zeros(3) if k % 2 == 0 else np.array([0, 2 * np.pi, 0])
         x = np.r_[rng.normal(0, 5, 3), rng.normal(0, 3, 3), s, w]
-        ref = rng.normal(0, 3, 9)
+        ref = rng.normal(0, 3, len(control.REFERENCE))
         if k % 7 == 0:
-            ref[6:9] = [0, 0, -2 * g]  # U_t pointing down
+            ref[control.REFERENCE.slice("a_d")] = [0, 0, -2 * g]  # U_t pointing down
         est_s = s if k % 3 else (-s / (s @ s) if s @ s > 0 else s)  # est in the shadow set
         est = np.r_[est_s, w + rng.normal(0, 0.1, 3)]
         obs, s_c = rng.normal(0, 1, 6), random_sigma(rng, 1)[0]
         s_cd, pid = rng.normal(0, 1, 3), rng.normal(0, 1, 6)
+        px4 = rng.normal(0, 1, len(baseline_px4.STATES))
         xc_rand = XC.assemble(z_d=obs[:3], z_tau=obs[3:], sigma_c=s_c, sigma_c_dot=s_cd,
                               int_sigma_e=pid[:3], delta_omega_0=pid[3:],
                               F_hat=rng.uniform(0, QUARTER, 4), heading=rng.uniform(-3, 3),
-                              recovery_latch=float(k % 2), initialised=1.0)
+                              recovery_latch=float(k % 2), initialised=1.0,
+                              **baseline_px4.STATES.split(px4))
         for xc in (controller.start(), xc_rand):
             for src in (0, 1):
-                pv = pvec(attitude_source=src, use_motor_limits=k % 2)
+                # every law: the paper's, the variant, Lee's, the PX4-style cascade
+                pv = pvec(attitude_source=src, use_motor_limits=k % 2,
+                          controller_variant=(k + 2 * src) % 4, baseline_ndo=k % 3 == 0)
                 F, xn, out, raw = step(xc, x, ref, est, pv, h=1e-3)
                 assert np.all(np.isfinite(F)) and np.all(np.isfinite(xn)) \
                     and np.all(np.isfinite(raw)), (s, w, xc, src)
@@ -714,7 +727,7 @@ def test_inverted_at_rest_recovers_upright():
     pv, h = pvec(), 1e-3
     x = np.r_[0, 0, 10, 0, 0, 0, 0.0, 1.0, 0.0, 0, 0, 0, np.zeros(4)]  # motors idle
     xc = controller.start()
-    ref = np.r_[0, 0, 10, np.zeros(6)]
+    ref = np.r_[0, 0, 10, np.zeros(len(control.REFERENCE) - 3)]
     phis = []
     for _ in range(500):
         F, xc, out, raw = step(xc, x[:12], ref, p=pv, h=h)  # the rigid body is measured

@@ -420,8 +420,9 @@ def test_outputs_describe_the_communication_point(quadrotor_fmu, plant_fmu):
             rng = np.random.default_rng(n_sub)
             recovered = False
             for k in range(300):
-                u = dict(zip(INPUTS, np.concatenate([[2, 2, 8] + rng.normal(size=6).tolist(),
+                u = dict(zip(INPUTS, np.concatenate([[2, 2, 8] + rng.normal(size=12).tolist(),
                                                      np.zeros(6), rng.normal(size=6) * 0.05])))
+                assert len(u) == len(INPUTS)
                 q.set(**u)
                 F = q.get(MOTORS)          # the sample at t_k with the inputs of t_k
                 recovered |= q.get(["recovery"])[0] == 0.0

@@ -34,7 +34,9 @@ STATES = RIGID + ["F_act_1", "F_act_2", "F_act_3", "F_act_4"]
 MOTORS = ["F_1", "F_2", "F_3", "F_4"]
 #: the FMU contract (README), "The two FMUs": the Quadrotor FMU's names, written out here
 #: (not derived from the model) so that a change of the contract fails a test
-REFERENCE_IN = ["p_d_x", "p_d_y", "p_d_z", "v_d_x", "v_d_y", "v_d_z", "a_d_x", "a_d_y", "a_d_z"]
+REFERENCE_IN = ["p_d_x", "p_d_y", "p_d_z", "v_d_x", "v_d_y", "v_d_z", "a_d_x", "a_d_y", "a_d_z",
+                # the reference's jerk and snap (the geometric baseline's exact desired rate)
+                "j_d_x", "j_d_y", "j_d_z", "s_d_x", "s_d_y", "s_d_z"]
 ESTIMATE_IN = ["sigma_hat_1", "sigma_hat_2", "sigma_hat_3",
                "omega_hat_1", "omega_hat_2", "omega_hat_3"]
 DISTURBANCE_IN = ["d_x", "d_y", "d_z", "tau_d_1", "tau_d_2", "tau_d_3"]
@@ -53,8 +55,18 @@ GAINS = ["K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", 
          "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain",
          "flip_lead_time", "flip_thrust_gain", "handover_tilt", "handover_rate", "handover_vz",
          # ... and its awareness of the motor lag (issue 11)
-         "lag_response_time", "flip_lag_lead"]
-SWITCHES = ["use_recovery", "attitude_source", "use_exact_feedforward", "controller_variant"]
+         "lag_response_time", "flip_lag_lead",
+         # the baselines (issue 13, model/baseline_lee.py, model/baseline_px4.py)
+         "baseline_heading", "lee_k_x", "lee_k_v", "lee_k_R", "lee_k_Omega",
+         "px4_pos_p_xy", "px4_pos_p_z", "px4_vel_p_xy", "px4_vel_i_xy", "px4_vel_d_xy",
+         "px4_vel_p_z", "px4_vel_i_z", "px4_vel_d_z", "px4_vel_max_xy", "px4_vel_max_up",
+         "px4_vel_max_down", "px4_veld_cutoff", "px4_tilt_max", "px4_thr_min", "px4_thr_max",
+         "px4_att_p_rp", "px4_att_p_yaw", "px4_yaw_weight", "px4_rate_max_rp",
+         "px4_rate_max_yaw", "px4_rate_p_rp", "px4_rate_i_rp", "px4_rate_d_rp", "px4_rate_ff_rp",
+         "px4_rate_int_lim_rp", "px4_rate_p_yaw", "px4_rate_i_yaw", "px4_rate_d_yaw",
+         "px4_rate_ff_yaw", "px4_rate_int_lim_yaw", "px4_dgyro_cutoff"]
+SWITCHES = ["use_recovery", "attitude_source", "use_exact_feedforward", "controller_variant",
+            "baseline_allocation", "baseline_ndo"]
 #: names the FMU contract (README) announces that do not exist yet (allowed, not required): none left
 FUTURE_PARAMS: set[str] = set()
 FMI2_WARNING = 1
@@ -145,7 +157,8 @@ def test_variables_are_the_contract(quadrotor_fmu):
             assert v.unit == s.unit, v.name
             assert v.description.startswith(s.description), v.name
     for name in ("use_motor_limits", "use_recovery", "attitude_source", "n_substeps",
-                 "use_exact_feedforward", "controller_variant"):
+                 "use_exact_feedforward", "controller_variant", "baseline_allocation",
+                 "baseline_ndo"):
         assert q.variables[name].type == "Integer", name
     assert q.variables["phi"].unit == "deg"
     assert q.variables["cone_angle"].unit == "deg"
@@ -189,10 +202,10 @@ def _inputs_paper(t):
 
 
 def _run_fmu(q, values, x0, h, N, inputs_at):
-    """N doStep calls from x0; ``inputs_at(k, x_k)`` gives the 21 inputs of step k.
+    """N doStep calls from x0; ``inputs_at(k, x_k)`` gives the 27 inputs of step k.
     Returns the states (N+1, 16), the controller outputs read at each
     communication point t_k after the inputs of t_k were set: the sample held
-    over step k (N, 35 - 16), and the inputs used (N, 21)."""
+    over step k (N, 38 - 16), and the inputs used (N, 27)."""
     run = q.open(**values, **dict(zip(STATES, x0)))
     try:
         X, Y, U = [run.get(STATES)], [], []
@@ -244,7 +257,17 @@ THREE_WAY_CASES = {
     "random 1, 1 substep": dict(kind="random", n_substeps=1, seed=11, h=1e-3, N=250),
     "random 2, 3 substeps": dict(kind="random", n_substeps=3, seed=12, h=2e-3, N=150),
     "random 3, 3 substeps": dict(kind="random", n_substeps=3, seed=13, h=1e-3, N=250),
+    # the baselines (issue 13): Lee et al.'s law and the PX4-style cascade, with the
+    # observers fed forward in one case each
+    "random 4, Lee": dict(kind="random", n_substeps=1, seed=14, h=1e-3, N=250, variant=2),
+    "random 5, Lee, observers": dict(kind="random", n_substeps=3, seed=15, h=1e-3, N=250,
+                                     variant=2, ndo=1),
+    "random 6, PX4-style": dict(kind="random", n_substeps=1, seed=16, h=1e-3, N=250, variant=3),
+    "random 7, PX4-style, observers": dict(kind="random", n_substeps=3, seed=17, h=2e-3, N=150,
+                                           variant=3, ndo=1),
 }
+#: where the estimate inputs sit in the Quadrotor FMU's input
+EST = slice(closed_loop.INPUTS.index("sigma_hat_1"), closed_loop.INPUTS.index("omega_hat_3") + 1)
 
 
 @pytest.mark.parametrize("case", list(THREE_WAY_CASES))
@@ -262,19 +285,21 @@ def test_three_implementations_agree(quadrotor_fmu, case, record_property):
 
         def inputs_at(k, x):
             u = U_all[k].copy()
-            u[9:15] = x[6:12]  # the estimate inputs carry the truth (not used)
+            u[EST] = x[6:12]  # the estimate inputs carry the truth (not used)
             return u
     else:
         rng = np.random.default_rng(spec["seed"])
         values = _random_params(rng, n_sub)
+        if "variant" in spec:
+            values.update(controller_variant=spec["variant"], baseline_ndo=spec.get("ndo", 0))
         x0 = _random_state(rng)
         ref0 = np.concatenate([x0[:3] + rng.uniform(-3, 3, 3), rng.uniform(-1, 1, 3),
-                               rng.uniform(-1, 1, 3)])
+                               rng.uniform(-1, 1, 3), rng.uniform(-1, 1, 6)])  # and j_d, s_d
         dist = np.concatenate([rng.uniform(-1, 1, 3), rng.uniform(-0.05, 0.05, 3)])
         noise = rng.normal(size=(N, 6)) * [0.01, 0.01, 0.01, 0.05, 0.05, 0.05]
 
         def inputs_at(k, x):
-            ref = ref0 + 0.3 * np.sin(7.0 * k * h + np.arange(9))
+            ref = ref0 + 0.3 * np.sin(7.0 * k * h + np.arange(len(ref0)))
             est = x[6:12] + noise[k]
             return np.concatenate([ref, est, dist])
 
@@ -362,8 +387,8 @@ G = DEFAULTS["g"]
 
 
 def _constant_reference(t, p=(0.0, 0.0, 10.0), v=(0.0, 0.0, 0.0), a=(0.0, 0.0, 0.0)):
-    out = np.empty((np.asarray(t).size, 9))
-    out[:] = np.concatenate([p, v, a])
+    out = np.zeros((np.asarray(t).size, 15))   # no jerk, no snap
+    out[:, :9] = np.concatenate([p, v, a])
     return out
 
 

@@ -116,7 +116,7 @@ def test_model_layouts_are_the_contract():
     assert plant.INPUTS.names == ("F_1", "F_2", "F_3", "F_4", "d_x", "d_y", "d_z",
                                   "tau_d_1", "tau_d_2", "tau_d_3")
     assert closed_loop.INPUTS.names == (
-        tuple(f"{v}_d_{a}" for v in "pva" for a in "xyz")
+        tuple(f"{v}_d_{a}" for v in "pvajs" for a in "xyz")
         + tuple(f"{v}_hat_{i}" for v in ("sigma", "omega") for i in "123")
         + plant.DISTURBANCES.names)
     assert closed_loop.OUTPUTS.names == plant.MOTORS.names + controller.OUTPUTS.names
@@ -124,7 +124,7 @@ def test_model_layouts_are_the_contract():
         "motor thrust along body z, 1 component, applied (after limits) from this "
         "communication point on, held over the next step")
     # the Quadrotor FMU's C takes the disturbances as one block of the input
-    assert closed_loop.INPUTS.offset(plant.DISTURBANCES) == 15
+    assert closed_loop.INPUTS.offset(plant.DISTURBANCES) == 21
     assert plant.INPUTS.offset(plant.DISTURBANCES) == len(plant.MOTORS)
     # the estimator: its state, the measurement and the noise row of estimator_sample
     assert ekf.STATES.names == plant.STATES.select("sigma", "omega").names
@@ -166,7 +166,8 @@ def _named_run(n_steps=25):
     rng = np.random.default_rng(11)
     named = []
     for variant, sigma0 in ((0, [0.1, 0.9, -0.2]), (1, [0.1, 0.9, -0.2]), (0, [0.1, 0, 0]),
-                            (1, [0.05, -0.1, 0.2])):  # inverted (recovery) and upright
+                            (1, [0.05, -0.1, 0.2]),  # inverted (recovery) and upright
+                            (2, [0.1, 0.9, -0.2]), (3, [0.05, -0.1, 0.2])):  # the baselines
         # with motor lag, drag and model error: every part of the state moves
         p = params.vector({"controller_variant": variant, "use_motor_limits": 1,
                            "tau_motor": 0.03, "drag_xy": 0.1, "mass_error": 0.1})
@@ -176,7 +177,8 @@ def _named_run(n_steps=25):
         xcv = controller.start()
         for _ in range(n_steps):
             u_named = {"p_d": rng.normal(0, 1, 3) + [0, 0, 10], "v_d": rng.normal(0, 1, 3),
-                       "a_d": rng.normal(0, 1, 3), "sigma_hat": rng.normal(0, 0.3, 3),
+                       "a_d": rng.normal(0, 1, 3), "j_d": rng.normal(0, 1, 3),
+                       "s_d": rng.normal(0, 1, 3), "sigma_hat": rng.normal(0, 0.3, 3),
                        "omega_hat": rng.normal(0, 1, 3), "d": rng.normal(0, 0.5, 3),
                        "tau_d": rng.normal(0, 0.01, 3)}
             uv = closed_loop.INPUTS.assemble(u_named)
@@ -199,7 +201,7 @@ def test_shuffled_layouts_give_the_same_named_outputs(monkeypatch):
     assert plant.STATES.names[:3] != ("p_x", "p_y", "p_z") or \
         controller.OUTPUTS.names[0] != "f_B"  # the layouts really moved
     shuffled = _named_run()
-    assert len(shuffled) == len(reference) == 100
+    assert len(shuffled) == len(reference) == 150
     recovered = set()
     for a, b in zip(reference, shuffled):
         assert a.keys() == b.keys()

@@ -69,7 +69,8 @@ def test_csv_columns_match_design(paper_run):
                "sigma_c_2", "sigma_c_3", "phi", "recovery", "tau_act_1", "tau_act_2",
                "tau_act_3"]
     inputs = ([f"p_d_{a}" for a in "xyz"] + [f"v_d_{a}" for a in "xyz"]
-              + [f"a_d_{a}" for a in "xyz"] + [f"sigma_hat_{i}" for i in "123"]
+              + [f"a_d_{a}" for a in "xyz"] + [f"j_d_{a}" for a in "xyz"]
+              + [f"s_d_{a}" for a in "xyz"] + [f"sigma_hat_{i}" for i in "123"]
               + [f"omega_hat_{i}" for i in "123"] + ["d_x", "d_y", "d_z", "tau_d_1",
                                                      "tau_d_2", "tau_d_3"])
     meas = [f"sigma_meas_{i}" for i in "123"] + [f"omega_meas_{i}" for i in "123"]

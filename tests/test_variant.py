@@ -234,7 +234,7 @@ def test_variant_0_is_the_paper_bit_for_bit():
         if i % 2:  # a running controller, latch off
             xc = controller.STATES.replace(rng.normal(0, 0.1, len(controller.STATES)),
                                            recovery_latch=0.0, initialised=1.0)
-        ref = np.concatenate([[0, 0, 10], rng.normal(0, 0.5, 6)])
+        ref = np.concatenate([[0, 0, 10], rng.normal(0, 0.5, 6), np.zeros(6)])  # no jerk, snap
         est = np.concatenate([sig, x[9:12]])
         for lim in (0, 1):
             a = [col(o) for o in step(xc, x, est, ref, pvec(use_motor_limits=lim), 1e-3)]
@@ -293,7 +293,7 @@ def test_exactly_inverted_at_rest_picks_a_deterministic_axis(sigma, axis):
     x = np.concatenate([[0, 0, 10, 0, 0, 0], sigma, [0, 0, 0]])
     F, xc_next, out = (col(o) for o in fns()["step"](
         controller.start(), x, np.concatenate([sigma, [0, 0, 0]]),
-        np.array([0, 0, 10, 0, 0, 0, 0, 0, 0.0]), pvec(**V1), 1e-3))
+        np.r_[0, 0, 10, np.zeros(12)], pvec(**V1), 1e-3))
     assert np.all(np.isfinite(F)) and np.all(np.isfinite(xc_next)) and np.all(np.isfinite(out))
     assert np.all(F >= 0) and np.all(F <= F_MAX)
     assert controller.OUTPUTS.get(out, "recovery") == 1  # recovery active

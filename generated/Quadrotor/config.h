@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_GUID "{51e7606b-5ee3-5fec-8efe-276fb05c8d7d}"
+#define MODEL_GUID "{ec6a3de8-33cf-5a6e-b100-6d4f59c97d2c}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 0 /* Model Exchange: model_derivatives */
@@ -22,14 +22,14 @@
 
 /* sizes of the instance's arrays */
 #define MODEL_NX 16
-#define MODEL_NU 21
-#define MODEL_NP 57
+#define MODEL_NU 27
+#define MODEL_NP 95
 #define MODEL_NY 22
-#define MODEL_NZ 25
+#define MODEL_NZ 37
 #define MODEL_NHOLD 10
 /* entries of the tables by value reference (tables.h) */
-#define N_REAL_VARS 97
-#define N_INT_VARS 6
+#define N_REAL_VARS 139
+#define N_INT_VARS 8
 /* communication step assumed for outputs read before the first fmi2DoStep */
 #define DEFAULT_STEP 0.001
 
@@ -99,6 +99,44 @@ typedef enum {
 #define P_HANDOVER_TILT 54
 #define P_HANDOVER_RATE 55
 #define P_HANDOVER_VZ 56
+#define P_BASELINE_ALLOCATION 57
+#define P_BASELINE_NDO 58
+#define P_BASELINE_HEADING 59
+#define P_LEE_K_X 60
+#define P_LEE_K_V 61
+#define P_LEE_K_R 62
+#define P_LEE_K_OMEGA 63
+#define P_PX4_POS_P_XY 64
+#define P_PX4_POS_P_Z 65
+#define P_PX4_VEL_P_XY 66
+#define P_PX4_VEL_I_XY 67
+#define P_PX4_VEL_D_XY 68
+#define P_PX4_VEL_P_Z 69
+#define P_PX4_VEL_I_Z 70
+#define P_PX4_VEL_D_Z 71
+#define P_PX4_VEL_MAX_XY 72
+#define P_PX4_VEL_MAX_UP 73
+#define P_PX4_VEL_MAX_DOWN 74
+#define P_PX4_VELD_CUTOFF 75
+#define P_PX4_TILT_MAX 76
+#define P_PX4_THR_MIN 77
+#define P_PX4_THR_MAX 78
+#define P_PX4_ATT_P_RP 79
+#define P_PX4_ATT_P_YAW 80
+#define P_PX4_YAW_WEIGHT 81
+#define P_PX4_RATE_MAX_RP 82
+#define P_PX4_RATE_MAX_YAW 83
+#define P_PX4_RATE_P_RP 84
+#define P_PX4_RATE_I_RP 85
+#define P_PX4_RATE_D_RP 86
+#define P_PX4_RATE_FF_RP 87
+#define P_PX4_RATE_INT_LIM_RP 88
+#define P_PX4_RATE_P_YAW 89
+#define P_PX4_RATE_I_YAW 90
+#define P_PX4_RATE_D_YAW 91
+#define P_PX4_RATE_FF_YAW 92
+#define P_PX4_RATE_INT_LIM_YAW 93
+#define P_PX4_DGYRO_CUTOFF 94
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1
@@ -126,18 +164,24 @@ typedef enum {
 #define U_A_D_X 6
 #define U_A_D_Y 7
 #define U_A_D_Z 8
-#define U_SIGMA_HAT_1 9
-#define U_SIGMA_HAT_2 10
-#define U_SIGMA_HAT_3 11
-#define U_OMEGA_HAT_1 12
-#define U_OMEGA_HAT_2 13
-#define U_OMEGA_HAT_3 14
-#define U_D_X 15
-#define U_D_Y 16
-#define U_D_Z 17
-#define U_TAU_D_1 18
-#define U_TAU_D_2 19
-#define U_TAU_D_3 20
+#define U_J_D_X 9
+#define U_J_D_Y 10
+#define U_J_D_Z 11
+#define U_S_D_X 12
+#define U_S_D_Y 13
+#define U_S_D_Z 14
+#define U_SIGMA_HAT_1 15
+#define U_SIGMA_HAT_2 16
+#define U_SIGMA_HAT_3 17
+#define U_OMEGA_HAT_1 18
+#define U_OMEGA_HAT_2 19
+#define U_OMEGA_HAT_3 20
+#define U_D_X 21
+#define U_D_Y 22
+#define U_D_Z 23
+#define U_TAU_D_1 24
+#define U_TAU_D_2 25
+#define U_TAU_D_3 26
 #define N_MOTORS 4
 #define N_DISTURBANCES 6
 #define N_PLANT_U 10

@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_GUID "{ae930367-d1e6-55fa-aa50-6fd6d52fbc07}"
+#define MODEL_GUID "{0c2ab598-178f-5e2e-897c-7e5434e70b0b}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 1 /* Model Exchange: model_derivatives */
@@ -23,7 +23,7 @@
 /* sizes of the instance's arrays */
 #define MODEL_NX 16
 #define MODEL_NU 10
-#define MODEL_NP 57
+#define MODEL_NP 95
 #define MODEL_NY 0
 #define MODEL_NZ 0
 #define MODEL_NHOLD 0
@@ -100,6 +100,44 @@ typedef enum {
 #define P_HANDOVER_TILT 54
 #define P_HANDOVER_RATE 55
 #define P_HANDOVER_VZ 56
+#define P_BASELINE_ALLOCATION 57
+#define P_BASELINE_NDO 58
+#define P_BASELINE_HEADING 59
+#define P_LEE_K_X 60
+#define P_LEE_K_V 61
+#define P_LEE_K_R 62
+#define P_LEE_K_OMEGA 63
+#define P_PX4_POS_P_XY 64
+#define P_PX4_POS_P_Z 65
+#define P_PX4_VEL_P_XY 66
+#define P_PX4_VEL_I_XY 67
+#define P_PX4_VEL_D_XY 68
+#define P_PX4_VEL_P_Z 69
+#define P_PX4_VEL_I_Z 70
+#define P_PX4_VEL_D_Z 71
+#define P_PX4_VEL_MAX_XY 72
+#define P_PX4_VEL_MAX_UP 73
+#define P_PX4_VEL_MAX_DOWN 74
+#define P_PX4_VELD_CUTOFF 75
+#define P_PX4_TILT_MAX 76
+#define P_PX4_THR_MIN 77
+#define P_PX4_THR_MAX 78
+#define P_PX4_ATT_P_RP 79
+#define P_PX4_ATT_P_YAW 80
+#define P_PX4_YAW_WEIGHT 81
+#define P_PX4_RATE_MAX_RP 82
+#define P_PX4_RATE_MAX_YAW 83
+#define P_PX4_RATE_P_RP 84
+#define P_PX4_RATE_I_RP 85
+#define P_PX4_RATE_D_RP 86
+#define P_PX4_RATE_FF_RP 87
+#define P_PX4_RATE_INT_LIM_RP 88
+#define P_PX4_RATE_P_YAW 89
+#define P_PX4_RATE_I_YAW 90
+#define P_PX4_RATE_D_YAW 91
+#define P_PX4_RATE_FF_YAW 92
+#define P_PX4_RATE_INT_LIM_YAW 93
+#define P_PX4_DGYRO_CUTOFF 94
 /* index of each state in x[] */
 #define X_P_X 0
 #define X_P_Y 1

@@ -66,8 +66,8 @@ static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
     {"use_motor_limits", KIND_PARAM, 8}, /* vr 0 */
     {"n_substeps", KIND_PARAM, 14}, /* vr 1 */
 };
-static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_latency_compensation", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz"};
-static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 1.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_latency_compensation", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz", "baseline_allocation", "baseline_ndo", "baseline_heading", "lee_k_x", "lee_k_v", "lee_k_R", "lee_k_Omega", "px4_pos_p_xy", "px4_pos_p_z", "px4_vel_p_xy", "px4_vel_i_xy", "px4_vel_d_xy", "px4_vel_p_z", "px4_vel_i_z", "px4_vel_d_z", "px4_vel_max_xy", "px4_vel_max_up", "px4_vel_max_down", "px4_veld_cutoff", "px4_tilt_max", "px4_thr_min", "px4_thr_max", "px4_att_p_rp", "px4_att_p_yaw", "px4_yaw_weight", "px4_rate_max_rp", "px4_rate_max_yaw", "px4_rate_p_rp", "px4_rate_i_rp", "px4_rate_d_rp", "px4_rate_ff_rp", "px4_rate_int_lim_rp", "px4_rate_p_yaw", "px4_rate_i_yaw", "px4_rate_d_yaw", "px4_rate_ff_yaw", "px4_rate_int_lim_yaw", "px4_dgyro_cutoff"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 1.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2, 1.0, 0.0, 0.0, 4.29, 3.2175000000000002, 1.9944, 0.179496, 0.95, 1.0, 1.8, 0.4, 0.2, 4.0, 2.0, 0.0, 12.0, 3.0, 1.5, 5.0, 45.0, 0.12, 1.0, 6.5, 2.8, 0.4, 220.0, 200.0, 0.15, 0.2, 0.003, 0.0, 0.3, 0.2, 0.1, 0.0, 0.0, 0.3, 30.0};
 static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
@@ -113,7 +113,7 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_gyro_bias <= 1 */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_latency_compensation <= 1 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_bias_std */
-    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= controller_variant <= 1 */
+    {1, 0, 1, 0, 0.0, 3.0}, /* 0 <= controller_variant <= 3 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_bandwidth */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_damping */
     {1, 1, 1, 0, 0.0, 1.0}, /* 0 < flip_braking <= 1 */
@@ -126,6 +126,44 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 1, 0, 0.0, 45.0}, /* 0 < handover_tilt <= 45 */
     {1, 1, 1, 0, 0.0, 10.0}, /* 0 < handover_rate <= 10 */
     {1, 0, 1, 0, 0.0, 5.0}, /* 0 <= handover_vz <= 5 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= baseline_allocation <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= baseline_ndo <= 1 */
+    {1, 0, 1, 0, -180.0, 180.0}, /* -180 <= baseline_heading <= 180 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_x */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_v */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_R */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_Omega */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_pos_p_xy */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_pos_p_z */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_p_xy */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_i_xy */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_d_xy */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_p_z */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_i_z */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_d_z */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_max_xy */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_max_up */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_max_down */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_veld_cutoff */
+    {1, 1, 1, 0, 0.0, 89.0}, /* 0 < px4_tilt_max <= 89 */
+    {1, 1, 1, 0, 0.0, 1.0}, /* 0 < px4_thr_min <= 1 */
+    {1, 1, 1, 0, 0.0, 1.0}, /* 0 < px4_thr_max <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_att_p_rp */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_att_p_yaw */
+    {1, 1, 1, 0, 0.0, 1.0}, /* 0 < px4_yaw_weight <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_max_rp */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_max_yaw */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_p_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_i_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_d_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_ff_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_int_lim_rp */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_p_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_i_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_d_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_ff_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_int_lim_yaw */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_dgyro_cutoff */
 };
 static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};

@@ -73,14 +73,14 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_casadi_real_size(void) { return (int) sizeo
 
 static const casadi_int casadi_s0[3] = {6, 1, 1};
 static const casadi_int casadi_s1[3] = {3, 1, 1};
-static const casadi_int casadi_s2[3] = {57, 1, 1};
+static const casadi_int casadi_s2[3] = {95, 1, 1};
 static const casadi_int casadi_s3[3] = {6, 6, 1};
 static const casadi_int casadi_s4[3] = {3, 3, 1};
 static const casadi_int casadi_s5[3] = {1, 1, 1};
 static const casadi_int casadi_s6[3] = {9, 1, 1};
 static const casadi_int casadi_s7[3] = {9, 9, 1};
 
-/* mrpquad_ekf_f:(x[6],tau[3],tau_d[3],p[57])->(xdot[6]) */
+/* mrpquad_ekf_f:(x[6],tau[3],tau_d[3],p[95])->(xdot[6]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12;
@@ -265,7 +265,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_f_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* mrpquad_ekf_jacobian:(x[6],tau[3],tau_d[3],p[57])->(F[6x6]) */
+/* mrpquad_ekf_jacobian:(x[6],tau[3],tau_d[3],p[95])->(F[6x6]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
@@ -626,7 +626,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_H_work_bytes(casadi_int *sz_arg, casadi_int
   return 0;
 }
 
-/* mrpquad_ekf_predict:(x[6],P[6x6],tau[3],tau_d[3],Q[3x3],p[57],Ts)->(x_next[6],P_next[6x6]) */
+/* mrpquad_ekf_predict:(x[6],P[6x6],tau[3],tau_d[3],Q[3x3],p[95],Ts)->(x_next[6],P_next[6x6]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -4228,7 +4228,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_predict_work_bytes(casadi_int *sz_arg, casa
   return 0;
 }
 
-/* mrpquad_ekf_bias_f:(x[9],tau[3],tau_d[3],p[57])->(xdot[9]) */
+/* mrpquad_ekf_bias_f:(x[9],tau[3],tau_d[3],p[95])->(xdot[9]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12;
@@ -4417,7 +4417,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_f_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* mrpquad_ekf_bias_jacobian:(x[9],tau[3],tau_d[3],p[57])->(F[9x9]) */
+/* mrpquad_ekf_bias_jacobian:(x[9],tau[3],tau_d[3],p[95])->(F[9x9]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;

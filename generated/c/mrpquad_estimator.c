@@ -105,17 +105,17 @@ CASADI_SYMBOL_EXPORT int mrpquad_estimator_casadi_real_size(void) { return (int)
 
 static const casadi_int casadi_s0[3] = {3, 1, 1};
 static const casadi_int casadi_s1[3] = {1, 1, 1};
-static const casadi_int casadi_s2[3] = {57, 1, 1};
+static const casadi_int casadi_s2[3] = {95, 1, 1};
 static const casadi_int casadi_s3[3] = {6, 1, 1};
 static const casadi_int casadi_s4[3] = {6, 6, 1};
 static const casadi_int casadi_s5[3] = {9, 1, 1};
 static const casadi_int casadi_s6[3] = {9, 9, 1};
 static const casadi_int casadi_s7[3] = {7, 1, 1};
 
-static const casadi_real casadi_zeros[81] = 
+static const casadi_real casadi_zeros[95] = 
   {0.};
 
-/* mrpquad_sensor_attitude:(sigma_true[3],noise_rotvec[3],use_shadow,p[57])->(sigma_meas[3]) */
+/* mrpquad_sensor_attitude:(sigma_true[3],noise_rotvec[3],use_shadow,p[95])->(sigma_meas[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19;
@@ -392,7 +392,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_sensor_attitude_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* mrpquad_ekf_step:(x[6],P[6x6],tau[3],tau_d[3],z[6],have_attitude,p[57],Ts)->(x_next[6],P_next[6x6],x_prior[6],P_prior[6x6],residual[6],nis,meas_shadow) */
+/* mrpquad_ekf_step:(x[6],P[6x6],tau[3],tau_d[3],z[6],have_attitude,p[95],Ts)->(x_next[6],P_next[6x6],x_prior[6],P_prior[6x6],residual[6],nis,meas_shadow) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -8551,7 +8551,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_step_work_bytes(casadi_int *sz_arg, casadi_
   return 0;
 }
 
-/* mrpquad_ekf_bias_step:(x[9],P[9x9],tau[3],tau_d[3],z[6],have_attitude,p[57],Ts)->(x_next[9],P_next[9x9],x_prior[9],P_prior[9x9],residual[6],nis,meas_shadow) */
+/* mrpquad_ekf_bias_step:(x[9],P[9x9],tau[3],tau_d[3],z[6],have_attitude,p[95],Ts)->(x_next[9],P_next[9x9],x_prior[9],P_prior[9x9],residual[6],nis,meas_shadow) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -24026,7 +24026,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_ekf_bias_step_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* mrpquad_estimator_sample:(x[6],P[6x6],tau[3],tau_d[3],sigma_true[3],omega_true[3],noise[7],have_attitude,p[57],Ts)->(x_next[6],P_next[6x6],z[6]) */
+/* mrpquad_estimator_sample:(x[6],P[6x6],tau[3],tau_d[3],sigma_true[3],omega_true[3],noise[7],have_attitude,p[95],Ts)->(x_next[6],P_next[6x6],z[6]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+3, *rr, *w00=w+325, *w02=w+331, *w03=w+334, *w04=w+337, *w05=w+340, *w06=w+347, w07, *w09=w+350, *w10=w+353, w11;
@@ -24192,7 +24192,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_estimator_sample_work_bytes(casadi_int *sz_arg,
   return 0;
 }
 
-/* mrpquad_estimator_bias_sample:(x[9],P[9x9],tau[3],tau_d[3],sigma_true[3],omega_true[3],noise[7],have_attitude,p[57],Ts)->(x_next[9],P_next[9x9],z[6]) */
+/* mrpquad_estimator_bias_sample:(x[9],P[9x9],tau[3],tau_d[3],sigma_true[3],omega_true[3],noise[7],have_attitude,p[95],Ts)->(x_next[9],P_next[9x9],z[6]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+3, *rr, *w02=w+534, *w03=w+537, *w04=w+540, *w05=w+543, *w06=w+550, w07, *w09=w+553, *w10=w+556, w11, *w12=w+562;

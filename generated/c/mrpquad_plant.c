@@ -106,12 +106,12 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_casadi_real_size(void) { return (int) siz
 
 static const casadi_int casadi_s0[3] = {16, 1, 1};
 static const casadi_int casadi_s1[3] = {10, 1, 1};
-static const casadi_int casadi_s2[3] = {57, 1, 1};
+static const casadi_int casadi_s2[3] = {95, 1, 1};
 static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {4, 1, 1};
 static const casadi_int casadi_s5[3] = {3, 1, 1};
 
-/* mrpquad_plant_ode:(x[16],u[10],p[57])->(xdot[16]) */
+/* mrpquad_plant_ode:(x[16],u[10],p[95])->(xdot[16]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -525,7 +525,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_ode_work_bytes(casadi_int *sz_arg, casadi
   return 0;
 }
 
-/* mrpquad_plant_ode_jvp:(x[16],u[10],p[57],dx[16],du[10])->(dxdot[16]) */
+/* mrpquad_plant_ode_jvp:(x[16],u[10],p[95],dx[16],du[10])->(dxdot[16]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1277,7 +1277,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_ode_jvp_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* mrpquad_plant_ode_jvp_p:(x[16],u[10],p[57],dp[57])->(dxdot[16]) */
+/* mrpquad_plant_ode_jvp_p:(x[16],u[10],p[95],dp[95])->(dxdot[16]) */
 static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -1857,7 +1857,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_ode_jvp_p_work_bytes(casadi_int *sz_arg, 
   return 0;
 }
 
-/* mrpquad_plant_ode_vjp:(x[16],u[10],p[57],xdot_bar[16])->(x_bar[16],u_bar[10],p_bar[57]) */
+/* mrpquad_plant_ode_vjp:(x[16],u[10],p[95],xdot_bar[16])->(x_bar[16],u_bar[10],p_bar[95]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -2832,6 +2832,44 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[2]!=0) res[2][54]=a000;
   if (res[2]!=0) res[2][55]=a000;
   if (res[2]!=0) res[2][56]=a000;
+  if (res[2]!=0) res[2][57]=a000;
+  if (res[2]!=0) res[2][58]=a000;
+  if (res[2]!=0) res[2][59]=a000;
+  if (res[2]!=0) res[2][60]=a000;
+  if (res[2]!=0) res[2][61]=a000;
+  if (res[2]!=0) res[2][62]=a000;
+  if (res[2]!=0) res[2][63]=a000;
+  if (res[2]!=0) res[2][64]=a000;
+  if (res[2]!=0) res[2][65]=a000;
+  if (res[2]!=0) res[2][66]=a000;
+  if (res[2]!=0) res[2][67]=a000;
+  if (res[2]!=0) res[2][68]=a000;
+  if (res[2]!=0) res[2][69]=a000;
+  if (res[2]!=0) res[2][70]=a000;
+  if (res[2]!=0) res[2][71]=a000;
+  if (res[2]!=0) res[2][72]=a000;
+  if (res[2]!=0) res[2][73]=a000;
+  if (res[2]!=0) res[2][74]=a000;
+  if (res[2]!=0) res[2][75]=a000;
+  if (res[2]!=0) res[2][76]=a000;
+  if (res[2]!=0) res[2][77]=a000;
+  if (res[2]!=0) res[2][78]=a000;
+  if (res[2]!=0) res[2][79]=a000;
+  if (res[2]!=0) res[2][80]=a000;
+  if (res[2]!=0) res[2][81]=a000;
+  if (res[2]!=0) res[2][82]=a000;
+  if (res[2]!=0) res[2][83]=a000;
+  if (res[2]!=0) res[2][84]=a000;
+  if (res[2]!=0) res[2][85]=a000;
+  if (res[2]!=0) res[2][86]=a000;
+  if (res[2]!=0) res[2][87]=a000;
+  if (res[2]!=0) res[2][88]=a000;
+  if (res[2]!=0) res[2][89]=a000;
+  if (res[2]!=0) res[2][90]=a000;
+  if (res[2]!=0) res[2][91]=a000;
+  if (res[2]!=0) res[2][92]=a000;
+  if (res[2]!=0) res[2][93]=a000;
+  if (res[2]!=0) res[2][94]=a000;
   return 0;
 }
 
@@ -2916,7 +2954,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_ode_vjp_work_bytes(casadi_int *sz_arg, ca
   return 0;
 }
 
-/* mrpquad_plant_step:(x[16],u[10],p[57],h)->(x_next[16]) */
+/* mrpquad_plant_step:(x[16],u[10],p[95],h)->(x_next[16]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
@@ -4083,7 +4121,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_step_work_bytes(casadi_int *sz_arg, casad
   return 0;
 }
 
-/* mrpquad_plant_wrench:(F[4],p[57])->(F_applied[4],f_B,tau[3]) */
+/* mrpquad_plant_wrench:(F[4],p[95])->(F_applied[4],f_B,tau[3]) */
 static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=5.0000000000000000e-01;
@@ -4257,7 +4295,7 @@ CASADI_SYMBOL_EXPORT int mrpquad_plant_wrench_work_bytes(casadi_int *sz_arg, cas
   return 0;
 }
 
-/* mrpquad_plant_invariants:(x[16],p[57])->(H_I[3],E_rot) */
+/* mrpquad_plant_invariants:(x[16],p[95])->(H_I[3],E_rot) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;

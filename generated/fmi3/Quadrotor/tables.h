@@ -31,84 +31,128 @@ static const VarInfo REAL_VARS[FMU_MAX1(N_REAL_VARS)] = {
     {"a_d_x", KIND_INPUT, 6}, /* vr 23 */
     {"a_d_y", KIND_INPUT, 7}, /* vr 24 */
     {"a_d_z", KIND_INPUT, 8}, /* vr 25 */
-    {"sigma_hat_1", KIND_INPUT, 9}, /* vr 26 */
-    {"sigma_hat_2", KIND_INPUT, 10}, /* vr 27 */
-    {"sigma_hat_3", KIND_INPUT, 11}, /* vr 28 */
-    {"omega_hat_1", KIND_INPUT, 12}, /* vr 29 */
-    {"omega_hat_2", KIND_INPUT, 13}, /* vr 30 */
-    {"omega_hat_3", KIND_INPUT, 14}, /* vr 31 */
-    {"d_x", KIND_INPUT, 15}, /* vr 32 */
-    {"d_y", KIND_INPUT, 16}, /* vr 33 */
-    {"d_z", KIND_INPUT, 17}, /* vr 34 */
-    {"tau_d_1", KIND_INPUT, 18}, /* vr 35 */
-    {"tau_d_2", KIND_INPUT, 19}, /* vr 36 */
-    {"tau_d_3", KIND_INPUT, 20}, /* vr 37 */
-    {"F_1", KIND_OUTPUT, 0}, /* vr 38 */
-    {"F_2", KIND_OUTPUT, 1}, /* vr 39 */
-    {"F_3", KIND_OUTPUT, 2}, /* vr 40 */
-    {"F_4", KIND_OUTPUT, 3}, /* vr 41 */
-    {"f_B", KIND_OUTPUT, 4}, /* vr 42 */
-    {"tau_1", KIND_OUTPUT, 5}, /* vr 43 */
-    {"tau_2", KIND_OUTPUT, 6}, /* vr 44 */
-    {"tau_3", KIND_OUTPUT, 7}, /* vr 45 */
-    {"d_hat_x", KIND_OUTPUT, 8}, /* vr 46 */
-    {"d_hat_y", KIND_OUTPUT, 9}, /* vr 47 */
-    {"d_hat_z", KIND_OUTPUT, 10}, /* vr 48 */
-    {"tau_d_hat_1", KIND_OUTPUT, 11}, /* vr 49 */
-    {"tau_d_hat_2", KIND_OUTPUT, 12}, /* vr 50 */
-    {"tau_d_hat_3", KIND_OUTPUT, 13}, /* vr 51 */
-    {"sigma_c_1", KIND_OUTPUT, 14}, /* vr 52 */
-    {"sigma_c_2", KIND_OUTPUT, 15}, /* vr 53 */
-    {"sigma_c_3", KIND_OUTPUT, 16}, /* vr 54 */
-    {"phi", KIND_OUTPUT, 17}, /* vr 55 */
-    {"recovery", KIND_OUTPUT, 18}, /* vr 56 */
-    {"tau_act_1", KIND_OUTPUT, 19}, /* vr 57 */
-    {"tau_act_2", KIND_OUTPUT, 20}, /* vr 58 */
-    {"tau_act_3", KIND_OUTPUT, 21}, /* vr 59 */
-    {"m", KIND_PARAM, 0}, /* vr 60 */
-    {"d", KIND_PARAM, 1}, /* vr 61 */
-    {"c", KIND_PARAM, 2}, /* vr 62 */
-    {"r", KIND_PARAM, 3}, /* vr 63 */
-    {"J_1", KIND_PARAM, 4}, /* vr 64 */
-    {"J_2", KIND_PARAM, 5}, /* vr 65 */
-    {"J_3", KIND_PARAM, 6}, /* vr 66 */
-    {"g", KIND_PARAM, 7}, /* vr 67 */
-    {NULL, KIND_PARAM, 0}, /* vr 68: use_motor_limits (Int32) */
-    {"tau_motor", KIND_PARAM, 9}, /* vr 69 */
-    {"drag_xy", KIND_PARAM, 10}, /* vr 70 */
-    {"drag_z", KIND_PARAM, 11}, /* vr 71 */
-    {"mass_error", KIND_PARAM, 12}, /* vr 72 */
-    {"inertia_error", KIND_PARAM, 13}, /* vr 73 */
-    {NULL, KIND_PARAM, 0}, /* vr 74: n_substeps (Int32) */
-    {"L", KIND_PARAM, 15}, /* vr 75 */
-    {"L_r", KIND_PARAM, 16}, /* vr 76 */
-    {"K_p", KIND_PARAM, 17}, /* vr 77 */
-    {"K_d", KIND_PARAM, 18}, /* vr 78 */
-    {"lambda_1", KIND_PARAM, 19}, /* vr 79 */
-    {"lambda_2", KIND_PARAM, 20}, /* vr 80 */
-    {"zeta", KIND_PARAM, 21}, /* vr 81 */
-    {"omega_n", KIND_PARAM, 22}, /* vr 82 */
-    {"K_r", KIND_PARAM, 23}, /* vr 83 */
-    {"Q_r", KIND_PARAM, 24}, /* vr 84 */
-    {"K_I", KIND_PARAM, 25}, /* vr 85 */
-    {NULL, KIND_PARAM, 0}, /* vr 86: use_exact_feedforward (Int32) */
-    {"alpha", KIND_PARAM, 27}, /* vr 87 */
-    {"cone_angle", KIND_PARAM, 28}, /* vr 88 */
-    {NULL, KIND_PARAM, 0}, /* vr 89: use_recovery (Int32) */
-    {NULL, KIND_PARAM, 0}, /* vr 90: attitude_source (Int32) */
-    {NULL, KIND_PARAM, 0}, /* vr 91: controller_variant (Int32) */
-    {"att_bandwidth", KIND_PARAM, 45}, /* vr 92 */
-    {"att_damping", KIND_PARAM, 46}, /* vr 93 */
-    {"flip_braking", KIND_PARAM, 47}, /* vr 94 */
-    {"flip_tilt_gain", KIND_PARAM, 48}, /* vr 95 */
-    {"flip_rate_gain", KIND_PARAM, 49}, /* vr 96 */
-    {"flip_lead_time", KIND_PARAM, 50}, /* vr 97 */
-    {"flip_thrust_gain", KIND_PARAM, 51}, /* vr 98 */
-    {"lag_response_time", KIND_PARAM, 52}, /* vr 99 */
-    {"flip_lag_lead", KIND_PARAM, 53}, /* vr 100 */
-    {"handover_tilt", KIND_PARAM, 54}, /* vr 101 */
-    {"handover_rate", KIND_PARAM, 55}, /* vr 102 */
-    {"handover_vz", KIND_PARAM, 56}, /* vr 103 */
+    {"j_d_x", KIND_INPUT, 9}, /* vr 26 */
+    {"j_d_y", KIND_INPUT, 10}, /* vr 27 */
+    {"j_d_z", KIND_INPUT, 11}, /* vr 28 */
+    {"s_d_x", KIND_INPUT, 12}, /* vr 29 */
+    {"s_d_y", KIND_INPUT, 13}, /* vr 30 */
+    {"s_d_z", KIND_INPUT, 14}, /* vr 31 */
+    {"sigma_hat_1", KIND_INPUT, 15}, /* vr 32 */
+    {"sigma_hat_2", KIND_INPUT, 16}, /* vr 33 */
+    {"sigma_hat_3", KIND_INPUT, 17}, /* vr 34 */
+    {"omega_hat_1", KIND_INPUT, 18}, /* vr 35 */
+    {"omega_hat_2", KIND_INPUT, 19}, /* vr 36 */
+    {"omega_hat_3", KIND_INPUT, 20}, /* vr 37 */
+    {"d_x", KIND_INPUT, 21}, /* vr 38 */
+    {"d_y", KIND_INPUT, 22}, /* vr 39 */
+    {"d_z", KIND_INPUT, 23}, /* vr 40 */
+    {"tau_d_1", KIND_INPUT, 24}, /* vr 41 */
+    {"tau_d_2", KIND_INPUT, 25}, /* vr 42 */
+    {"tau_d_3", KIND_INPUT, 26}, /* vr 43 */
+    {"F_1", KIND_OUTPUT, 0}, /* vr 44 */
+    {"F_2", KIND_OUTPUT, 1}, /* vr 45 */
+    {"F_3", KIND_OUTPUT, 2}, /* vr 46 */
+    {"F_4", KIND_OUTPUT, 3}, /* vr 47 */
+    {"f_B", KIND_OUTPUT, 4}, /* vr 48 */
+    {"tau_1", KIND_OUTPUT, 5}, /* vr 49 */
+    {"tau_2", KIND_OUTPUT, 6}, /* vr 50 */
+    {"tau_3", KIND_OUTPUT, 7}, /* vr 51 */
+    {"d_hat_x", KIND_OUTPUT, 8}, /* vr 52 */
+    {"d_hat_y", KIND_OUTPUT, 9}, /* vr 53 */
+    {"d_hat_z", KIND_OUTPUT, 10}, /* vr 54 */
+    {"tau_d_hat_1", KIND_OUTPUT, 11}, /* vr 55 */
+    {"tau_d_hat_2", KIND_OUTPUT, 12}, /* vr 56 */
+    {"tau_d_hat_3", KIND_OUTPUT, 13}, /* vr 57 */
+    {"sigma_c_1", KIND_OUTPUT, 14}, /* vr 58 */
+    {"sigma_c_2", KIND_OUTPUT, 15}, /* vr 59 */
+    {"sigma_c_3", KIND_OUTPUT, 16}, /* vr 60 */
+    {"phi", KIND_OUTPUT, 17}, /* vr 61 */
+    {"recovery", KIND_OUTPUT, 18}, /* vr 62 */
+    {"tau_act_1", KIND_OUTPUT, 19}, /* vr 63 */
+    {"tau_act_2", KIND_OUTPUT, 20}, /* vr 64 */
+    {"tau_act_3", KIND_OUTPUT, 21}, /* vr 65 */
+    {"m", KIND_PARAM, 0}, /* vr 66 */
+    {"d", KIND_PARAM, 1}, /* vr 67 */
+    {"c", KIND_PARAM, 2}, /* vr 68 */
+    {"r", KIND_PARAM, 3}, /* vr 69 */
+    {"J_1", KIND_PARAM, 4}, /* vr 70 */
+    {"J_2", KIND_PARAM, 5}, /* vr 71 */
+    {"J_3", KIND_PARAM, 6}, /* vr 72 */
+    {"g", KIND_PARAM, 7}, /* vr 73 */
+    {NULL, KIND_PARAM, 0}, /* vr 74: use_motor_limits (Int32) */
+    {"tau_motor", KIND_PARAM, 9}, /* vr 75 */
+    {"drag_xy", KIND_PARAM, 10}, /* vr 76 */
+    {"drag_z", KIND_PARAM, 11}, /* vr 77 */
+    {"mass_error", KIND_PARAM, 12}, /* vr 78 */
+    {"inertia_error", KIND_PARAM, 13}, /* vr 79 */
+    {NULL, KIND_PARAM, 0}, /* vr 80: n_substeps (Int32) */
+    {"L", KIND_PARAM, 15}, /* vr 81 */
+    {"L_r", KIND_PARAM, 16}, /* vr 82 */
+    {"K_p", KIND_PARAM, 17}, /* vr 83 */
+    {"K_d", KIND_PARAM, 18}, /* vr 84 */
+    {"lambda_1", KIND_PARAM, 19}, /* vr 85 */
+    {"lambda_2", KIND_PARAM, 20}, /* vr 86 */
+    {"zeta", KIND_PARAM, 21}, /* vr 87 */
+    {"omega_n", KIND_PARAM, 22}, /* vr 88 */
+    {"K_r", KIND_PARAM, 23}, /* vr 89 */
+    {"Q_r", KIND_PARAM, 24}, /* vr 90 */
+    {"K_I", KIND_PARAM, 25}, /* vr 91 */
+    {NULL, KIND_PARAM, 0}, /* vr 92: use_exact_feedforward (Int32) */
+    {"alpha", KIND_PARAM, 27}, /* vr 93 */
+    {"cone_angle", KIND_PARAM, 28}, /* vr 94 */
+    {NULL, KIND_PARAM, 0}, /* vr 95: use_recovery (Int32) */
+    {NULL, KIND_PARAM, 0}, /* vr 96: attitude_source (Int32) */
+    {NULL, KIND_PARAM, 0}, /* vr 97: controller_variant (Int32) */
+    {"att_bandwidth", KIND_PARAM, 45}, /* vr 98 */
+    {"att_damping", KIND_PARAM, 46}, /* vr 99 */
+    {"flip_braking", KIND_PARAM, 47}, /* vr 100 */
+    {"flip_tilt_gain", KIND_PARAM, 48}, /* vr 101 */
+    {"flip_rate_gain", KIND_PARAM, 49}, /* vr 102 */
+    {"flip_lead_time", KIND_PARAM, 50}, /* vr 103 */
+    {"flip_thrust_gain", KIND_PARAM, 51}, /* vr 104 */
+    {"lag_response_time", KIND_PARAM, 52}, /* vr 105 */
+    {"flip_lag_lead", KIND_PARAM, 53}, /* vr 106 */
+    {"handover_tilt", KIND_PARAM, 54}, /* vr 107 */
+    {"handover_rate", KIND_PARAM, 55}, /* vr 108 */
+    {"handover_vz", KIND_PARAM, 56}, /* vr 109 */
+    {NULL, KIND_PARAM, 0}, /* vr 110: baseline_allocation (Int32) */
+    {NULL, KIND_PARAM, 0}, /* vr 111: baseline_ndo (Int32) */
+    {"baseline_heading", KIND_PARAM, 59}, /* vr 112 */
+    {"lee_k_x", KIND_PARAM, 60}, /* vr 113 */
+    {"lee_k_v", KIND_PARAM, 61}, /* vr 114 */
+    {"lee_k_R", KIND_PARAM, 62}, /* vr 115 */
+    {"lee_k_Omega", KIND_PARAM, 63}, /* vr 116 */
+    {"px4_pos_p_xy", KIND_PARAM, 64}, /* vr 117 */
+    {"px4_pos_p_z", KIND_PARAM, 65}, /* vr 118 */
+    {"px4_vel_p_xy", KIND_PARAM, 66}, /* vr 119 */
+    {"px4_vel_i_xy", KIND_PARAM, 67}, /* vr 120 */
+    {"px4_vel_d_xy", KIND_PARAM, 68}, /* vr 121 */
+    {"px4_vel_p_z", KIND_PARAM, 69}, /* vr 122 */
+    {"px4_vel_i_z", KIND_PARAM, 70}, /* vr 123 */
+    {"px4_vel_d_z", KIND_PARAM, 71}, /* vr 124 */
+    {"px4_vel_max_xy", KIND_PARAM, 72}, /* vr 125 */
+    {"px4_vel_max_up", KIND_PARAM, 73}, /* vr 126 */
+    {"px4_vel_max_down", KIND_PARAM, 74}, /* vr 127 */
+    {"px4_veld_cutoff", KIND_PARAM, 75}, /* vr 128 */
+    {"px4_tilt_max", KIND_PARAM, 76}, /* vr 129 */
+    {"px4_thr_min", KIND_PARAM, 77}, /* vr 130 */
+    {"px4_thr_max", KIND_PARAM, 78}, /* vr 131 */
+    {"px4_att_p_rp", KIND_PARAM, 79}, /* vr 132 */
+    {"px4_att_p_yaw", KIND_PARAM, 80}, /* vr 133 */
+    {"px4_yaw_weight", KIND_PARAM, 81}, /* vr 134 */
+    {"px4_rate_max_rp", KIND_PARAM, 82}, /* vr 135 */
+    {"px4_rate_max_yaw", KIND_PARAM, 83}, /* vr 136 */
+    {"px4_rate_p_rp", KIND_PARAM, 84}, /* vr 137 */
+    {"px4_rate_i_rp", KIND_PARAM, 85}, /* vr 138 */
+    {"px4_rate_d_rp", KIND_PARAM, 86}, /* vr 139 */
+    {"px4_rate_ff_rp", KIND_PARAM, 87}, /* vr 140 */
+    {"px4_rate_int_lim_rp", KIND_PARAM, 88}, /* vr 141 */
+    {"px4_rate_p_yaw", KIND_PARAM, 89}, /* vr 142 */
+    {"px4_rate_i_yaw", KIND_PARAM, 90}, /* vr 143 */
+    {"px4_rate_d_yaw", KIND_PARAM, 91}, /* vr 144 */
+    {"px4_rate_ff_yaw", KIND_PARAM, 92}, /* vr 145 */
+    {"px4_rate_int_lim_yaw", KIND_PARAM, 93}, /* vr 146 */
+    {"px4_dgyro_cutoff", KIND_PARAM, 94}, /* vr 147 */
 };
 /* Int32 variables by value reference */
 static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
@@ -138,87 +182,131 @@ static const VarInfo INT_VARS[FMU_MAX1(N_INT_VARS)] = {
     {NULL, KIND_PARAM, 0}, /* vr 23: a_d_x (Float64) */
     {NULL, KIND_PARAM, 0}, /* vr 24: a_d_y (Float64) */
     {NULL, KIND_PARAM, 0}, /* vr 25: a_d_z (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 26: sigma_hat_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 27: sigma_hat_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 28: sigma_hat_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 29: omega_hat_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 30: omega_hat_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 31: omega_hat_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 32: d_x (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 33: d_y (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 34: d_z (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 35: tau_d_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 36: tau_d_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 37: tau_d_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 38: F_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 39: F_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 40: F_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 41: F_4 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 42: f_B (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 43: tau_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 44: tau_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 45: tau_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 46: d_hat_x (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 47: d_hat_y (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 48: d_hat_z (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 49: tau_d_hat_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 50: tau_d_hat_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 51: tau_d_hat_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 52: sigma_c_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 53: sigma_c_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 54: sigma_c_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 55: phi (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 56: recovery (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 57: tau_act_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 58: tau_act_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 59: tau_act_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 60: m (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 61: d (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 62: c (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 63: r (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 64: J_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 65: J_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 66: J_3 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 67: g (Float64) */
-    {"use_motor_limits", KIND_PARAM, 8}, /* vr 68 */
-    {NULL, KIND_PARAM, 0}, /* vr 69: tau_motor (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 70: drag_xy (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 71: drag_z (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 72: mass_error (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 73: inertia_error (Float64) */
-    {"n_substeps", KIND_PARAM, 14}, /* vr 74 */
-    {NULL, KIND_PARAM, 0}, /* vr 75: L (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 76: L_r (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 77: K_p (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 78: K_d (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 79: lambda_1 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 80: lambda_2 (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 81: zeta (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 82: omega_n (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 83: K_r (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 84: Q_r (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 85: K_I (Float64) */
-    {"use_exact_feedforward", KIND_PARAM, 26}, /* vr 86 */
-    {NULL, KIND_PARAM, 0}, /* vr 87: alpha (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 88: cone_angle (Float64) */
-    {"use_recovery", KIND_PARAM, 29}, /* vr 89 */
-    {"attitude_source", KIND_PARAM, 30}, /* vr 90 */
-    {"controller_variant", KIND_PARAM, 44}, /* vr 91 */
-    {NULL, KIND_PARAM, 0}, /* vr 92: att_bandwidth (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 93: att_damping (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 94: flip_braking (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 95: flip_tilt_gain (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 96: flip_rate_gain (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 97: flip_lead_time (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 98: flip_thrust_gain (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 99: lag_response_time (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 100: flip_lag_lead (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 101: handover_tilt (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 102: handover_rate (Float64) */
-    {NULL, KIND_PARAM, 0}, /* vr 103: handover_vz (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 26: j_d_x (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 27: j_d_y (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 28: j_d_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 29: s_d_x (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 30: s_d_y (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 31: s_d_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 32: sigma_hat_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 33: sigma_hat_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 34: sigma_hat_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 35: omega_hat_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 36: omega_hat_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 37: omega_hat_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 38: d_x (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 39: d_y (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 40: d_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 41: tau_d_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 42: tau_d_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 43: tau_d_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 44: F_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 45: F_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 46: F_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 47: F_4 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 48: f_B (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 49: tau_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 50: tau_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 51: tau_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 52: d_hat_x (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 53: d_hat_y (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 54: d_hat_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 55: tau_d_hat_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 56: tau_d_hat_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 57: tau_d_hat_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 58: sigma_c_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 59: sigma_c_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 60: sigma_c_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 61: phi (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 62: recovery (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 63: tau_act_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 64: tau_act_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 65: tau_act_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 66: m (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 67: d (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 68: c (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 69: r (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 70: J_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 71: J_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 72: J_3 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 73: g (Float64) */
+    {"use_motor_limits", KIND_PARAM, 8}, /* vr 74 */
+    {NULL, KIND_PARAM, 0}, /* vr 75: tau_motor (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 76: drag_xy (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 77: drag_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 78: mass_error (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 79: inertia_error (Float64) */
+    {"n_substeps", KIND_PARAM, 14}, /* vr 80 */
+    {NULL, KIND_PARAM, 0}, /* vr 81: L (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 82: L_r (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 83: K_p (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 84: K_d (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 85: lambda_1 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 86: lambda_2 (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 87: zeta (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 88: omega_n (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 89: K_r (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 90: Q_r (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 91: K_I (Float64) */
+    {"use_exact_feedforward", KIND_PARAM, 26}, /* vr 92 */
+    {NULL, KIND_PARAM, 0}, /* vr 93: alpha (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 94: cone_angle (Float64) */
+    {"use_recovery", KIND_PARAM, 29}, /* vr 95 */
+    {"attitude_source", KIND_PARAM, 30}, /* vr 96 */
+    {"controller_variant", KIND_PARAM, 44}, /* vr 97 */
+    {NULL, KIND_PARAM, 0}, /* vr 98: att_bandwidth (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 99: att_damping (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 100: flip_braking (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 101: flip_tilt_gain (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 102: flip_rate_gain (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 103: flip_lead_time (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 104: flip_thrust_gain (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 105: lag_response_time (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 106: flip_lag_lead (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 107: handover_tilt (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 108: handover_rate (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 109: handover_vz (Float64) */
+    {"baseline_allocation", KIND_PARAM, 57}, /* vr 110 */
+    {"baseline_ndo", KIND_PARAM, 58}, /* vr 111 */
+    {NULL, KIND_PARAM, 0}, /* vr 112: baseline_heading (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 113: lee_k_x (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 114: lee_k_v (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 115: lee_k_R (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 116: lee_k_Omega (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 117: px4_pos_p_xy (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 118: px4_pos_p_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 119: px4_vel_p_xy (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 120: px4_vel_i_xy (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 121: px4_vel_d_xy (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 122: px4_vel_p_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 123: px4_vel_i_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 124: px4_vel_d_z (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 125: px4_vel_max_xy (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 126: px4_vel_max_up (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 127: px4_vel_max_down (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 128: px4_veld_cutoff (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 129: px4_tilt_max (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 130: px4_thr_min (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 131: px4_thr_max (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 132: px4_att_p_rp (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 133: px4_att_p_yaw (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 134: px4_yaw_weight (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 135: px4_rate_max_rp (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 136: px4_rate_max_yaw (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 137: px4_rate_p_rp (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 138: px4_rate_i_rp (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 139: px4_rate_d_rp (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 140: px4_rate_ff_rp (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 141: px4_rate_int_lim_rp (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 142: px4_rate_p_yaw (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 143: px4_rate_i_yaw (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 144: px4_rate_d_yaw (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 145: px4_rate_ff_yaw (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 146: px4_rate_int_lim_yaw (Float64) */
+    {NULL, KIND_PARAM, 0}, /* vr 147: px4_dgyro_cutoff (Float64) */
 };
-static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_latency_compensation", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz"};
-static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 1.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2};
+static const char *const P_NAMES[MODEL_NP] = {"m", "d", "c", "r", "J_1", "J_2", "J_3", "g", "use_motor_limits", "tau_motor", "drag_xy", "drag_z", "mass_error", "inertia_error", "n_substeps", "L", "L_r", "K_p", "K_d", "lambda_1", "lambda_2", "zeta", "omega_n", "K_r", "Q_r", "K_I", "use_exact_feedforward", "alpha", "cone_angle", "use_recovery", "attitude_source", "sensor_attitude_std", "sensor_attitude_rate", "sensor_gyro_std", "sensor_shadow_threshold", "sensor_shadow_probability", "ekf_omega_dot_std", "ekf_P0_sigma_std", "ekf_P0_omega_std", "gyro_bias", "attitude_latency", "ekf_gyro_bias", "ekf_latency_compensation", "ekf_P0_bias_std", "controller_variant", "att_bandwidth", "att_damping", "flip_braking", "flip_tilt_gain", "flip_rate_gain", "flip_lead_time", "flip_thrust_gain", "lag_response_time", "flip_lag_lead", "handover_tilt", "handover_rate", "handover_vz", "baseline_allocation", "baseline_ndo", "baseline_heading", "lee_k_x", "lee_k_v", "lee_k_R", "lee_k_Omega", "px4_pos_p_xy", "px4_pos_p_z", "px4_vel_p_xy", "px4_vel_i_xy", "px4_vel_d_xy", "px4_vel_p_z", "px4_vel_i_z", "px4_vel_d_z", "px4_vel_max_xy", "px4_vel_max_up", "px4_vel_max_down", "px4_veld_cutoff", "px4_tilt_max", "px4_thr_min", "px4_thr_max", "px4_att_p_rp", "px4_att_p_yaw", "px4_yaw_weight", "px4_rate_max_rp", "px4_rate_max_yaw", "px4_rate_p_rp", "px4_rate_i_rp", "px4_rate_d_rp", "px4_rate_ff_rp", "px4_rate_int_lim_rp", "px4_rate_p_yaw", "px4_rate_i_yaw", "px4_rate_d_yaw", "px4_rate_ff_yaw", "px4_rate_int_lim_yaw", "px4_dgyro_cutoff"};
+static const double P_DEFAULT[MODEL_NP] = {0.429, 0.1785, 0.03, 3.82, 0.004238, 0.004986, 0.008804, 9.81, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 10.0, 10.0, 4.0, 3.0, 2.5, 2.5, 1.0, 10.0, 5.0, 2.0, 0.003, 1.0, 0.1, 30.0, 1.0, 0.0, 0.017453292519943295, 100.0, 0.01, 0.9, 0.5, 5.0, 0.01, 0.02, 0.0, 0.0, 0.0, 1.0, 0.02, 0.0, 20.0, 0.9, 0.7, 40.0, 160.0, 0.1, 50.0, 0.005, 1.0, 5.0, 1.0, 0.2, 1.0, 0.0, 0.0, 4.29, 3.2175000000000002, 1.9944, 0.179496, 0.95, 1.0, 1.8, 0.4, 0.2, 4.0, 2.0, 0.0, 12.0, 3.0, 1.5, 5.0, 45.0, 0.12, 1.0, 6.5, 2.8, 0.4, 220.0, 200.0, 0.15, 0.2, 0.003, 0.0, 0.3, 0.2, 0.1, 0.0, 0.0, 0.3, 30.0};
 static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < m */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < d */
@@ -264,7 +352,7 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_gyro_bias <= 1 */
     {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= ekf_latency_compensation <= 1 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < ekf_P0_bias_std */
-    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= controller_variant <= 1 */
+    {1, 0, 1, 0, 0.0, 3.0}, /* 0 <= controller_variant <= 3 */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_bandwidth */
     {1, 1, 0, 0, 0.0, 0.0}, /* 0 < att_damping */
     {1, 1, 1, 0, 0.0, 1.0}, /* 0 < flip_braking <= 1 */
@@ -277,14 +365,52 @@ static const Bound P_BOUNDS[MODEL_NP] = {
     {1, 1, 1, 0, 0.0, 45.0}, /* 0 < handover_tilt <= 45 */
     {1, 1, 1, 0, 0.0, 10.0}, /* 0 < handover_rate <= 10 */
     {1, 0, 1, 0, 0.0, 5.0}, /* 0 <= handover_vz <= 5 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= baseline_allocation <= 1 */
+    {1, 0, 1, 0, 0.0, 1.0}, /* 0 <= baseline_ndo <= 1 */
+    {1, 0, 1, 0, -180.0, 180.0}, /* -180 <= baseline_heading <= 180 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_x */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_v */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_R */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < lee_k_Omega */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_pos_p_xy */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_pos_p_z */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_p_xy */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_i_xy */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_d_xy */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_p_z */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_i_z */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_vel_d_z */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_max_xy */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_max_up */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_vel_max_down */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_veld_cutoff */
+    {1, 1, 1, 0, 0.0, 89.0}, /* 0 < px4_tilt_max <= 89 */
+    {1, 1, 1, 0, 0.0, 1.0}, /* 0 < px4_thr_min <= 1 */
+    {1, 1, 1, 0, 0.0, 1.0}, /* 0 < px4_thr_max <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_att_p_rp */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_att_p_yaw */
+    {1, 1, 1, 0, 0.0, 1.0}, /* 0 < px4_yaw_weight <= 1 */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_max_rp */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_max_yaw */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_p_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_i_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_d_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_ff_rp */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_int_lim_rp */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_rate_p_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_i_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_d_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_ff_yaw */
+    {1, 0, 0, 0, 0.0, 0.0}, /* 0 <= px4_rate_int_lim_yaw */
+    {1, 1, 0, 0, 0.0, 0.0}, /* 0 < px4_dgyro_cutoff */
 };
 static const double X_START[MODEL_NX] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0};
+static const double U_START[FMU_MAX1(MODEL_NU)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+static const double Z_START[FMU_MAX1(MODEL_NZ)] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 static const char *const STATE_NAMES[MODEL_NX] = {"p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "sigma_1", "sigma_2", "sigma_3", "omega_1", "omega_2", "omega_3", "F_act_1", "F_act_2", "F_act_3", "F_act_4"};
 static const char *const DERIVATIVE_NAMES[MODEL_NX] = {"der(p_x)", "der(p_y)", "der(p_z)", "der(v_x)", "der(v_y)", "der(v_z)", "der(sigma_1)", "der(sigma_2)", "der(sigma_3)", "der(omega_1)", "der(omega_2)", "der(omega_3)", "der(F_act_1)", "der(F_act_2)", "der(F_act_3)", "der(F_act_4)"};
 static const char *const OUTPUT_NAMES[FMU_MAX1(MODEL_NY)] = {"F_1", "F_2", "F_3", "F_4", "f_B", "tau_1", "tau_2", "tau_3", "d_hat_x", "d_hat_y", "d_hat_z", "tau_d_hat_1", "tau_d_hat_2", "tau_d_hat_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "phi", "recovery", "tau_act_1", "tau_act_2", "tau_act_3"};
-static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "F_hat_1", "F_hat_2", "F_hat_3", "F_hat_4", "heading", "recovery_latch", "initialised"};
+static const char *const Z_NAMES[FMU_MAX1(MODEL_NZ)] = {"z_d_x", "z_d_y", "z_d_z", "z_tau_1", "z_tau_2", "z_tau_3", "sigma_c_1", "sigma_c_2", "sigma_c_3", "sigma_c_dot_1", "sigma_c_dot_2", "sigma_c_dot_3", "int_sigma_e_1", "int_sigma_e_2", "int_sigma_e_3", "delta_omega_0_1", "delta_omega_0_2", "delta_omega_0_3", "F_hat_1", "F_hat_2", "F_hat_3", "F_hat_4", "heading", "recovery_latch", "initialised", "px4_vel_int_x", "px4_vel_int_y", "px4_vel_int_z", "px4_rate_int_1", "px4_rate_int_2", "px4_rate_int_3", "px4_omega_lp_1", "px4_omega_lp_2", "px4_omega_lp_3", "px4_v_lp_x", "px4_v_lp_y", "px4_v_lp_z"};
 static const char *const LOG_CATEGORY_NAMES[N_LOG_CATEGORIES] = {"logStatusError", "logStatusWarning"};
 /* the status a message of each category carries */
 static const FmuStatus LOG_CATEGORY_STATUS[N_LOG_CATEGORIES] = {FMU_ERROR, FMU_WARNING};

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="QuadrotorPlant"
-  instantiationToken="{acfcb747-206d-5cc0-ad23-e19b46de89fc}"
+  instantiationToken="{e3b80a7e-6fd9-5828-a228-d74bc086d9f7}"
   description="MRP quadrotor rigid-body plant (Eq 7-10) with motor limits; fixed-step RK4 Co-Simulation and Model Exchange"
   generationTool="mrpquad codegen (CasADi 3.8.2)"
   variableNamingConvention="flat">

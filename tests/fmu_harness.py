@@ -533,3 +533,18 @@ def run_null_cases(path: str, unzipdir: str, kind: str) -> dict:
         api.fmi2FreeInstance(c)
         del cb
     return out
+
+
+def sample_outputs(path: str, unzipdir: str, jobs: list) -> list[dict]:
+    """For each ``(params, start, inputs)`` of ``jobs``: a fresh Co-Simulation
+    instance with those parameters and start values, initialised, the inputs set,
+    and every Real output read (the controller's sample at t = 0), by name."""
+    f = load(path, unzipdir)
+    out = []
+    for params, start, inputs in jobs:
+        run = f.open(**params, **start)
+        run.set(**inputs)
+        reals = [n for n in f.outputs if f.types[n] == "Real"]
+        out.append(dict(zip(reals, run.get(reals))))
+        run.close()
+    return out

@@ -301,6 +301,49 @@ def next_state(cmd: Px4Command, tau_applied, xb, v, omega, P: Symbols, h):
                 px4_v_lp=xb["px4_v_lp"] + a_v * (v - xb["px4_v_lp"]))
 
 
+def rate_loop_step_bound(a, P: Symbols, iterations: int = 80):
+    """Largest communication step at which the cascade's sampled rate loop is stable
+    at hover, s (the smallest over the body axes).
+
+    The D term differentiates a low-pass of the gyro, a state of its own, so the
+    rate loop is not the first-order ``1 - h a`` of the other laws: per body axis
+    the rate ``w`` and its low-pass ``w_f`` move over one held step as
+    ``[w, w_f]_{k+1} = M(h) [w, w_f]_k``, ``M = [[1 - h a, h b D], [alpha, 1 -
+    alpha]]``, with ``a`` the rate's instantaneous damping (the closed loop's
+    :func:`model.closed_loop.rate_loop_rates`: ``b (K_P + D)``, plus ``L_r`` with
+    the observers fed forward), ``b = tau_max / J``, ``D = K_D w_d`` and ``alpha =
+    1 - exp(-w_d h)`` (the attitude loop and the integral are slower by far).  M
+    is Schur stable iff ``|tr M| < 1 + det M`` and ``det M < 1`` (Jury); the bound
+    is found by bisection on ``(0, 2 / (a - b D)]`` (at the upper end the loop is
+    unstable whenever ``D > 0``, and with ``D = 0`` it is the first-order bound
+    ``2 / a``), ``iterations`` halvings.  +inf when no axis is damped.
+    """
+    b = torque_authority(P) / ca.vertcat(P.J_1, P.J_2, P.J_3)
+    K_D = ca.vertcat(P.px4_rate_d_rp, P.px4_rate_d_rp, P.px4_rate_d_yaw)
+    w_d = 2 * math.pi * P.px4_dgyro_cutoff
+    bD = b * K_D * w_d
+    out = ca.inf
+    for i in range(3):
+        a_i, c_i = a[i], bD[i]
+
+        def stable(h):
+            alpha = 1 - ca.exp(-w_d * h)
+            m11, m12, m21, m22 = 1 - h * a_i, h * c_i, alpha, 1 - alpha
+            tr, det = m11 + m22, m11 * m22 - m12 * m21
+            return ca.logic_and(ca.fabs(tr) < 1 + det, det < 1)
+
+        damped = a_i - c_i > 0
+        hi = 2 / ca.fmax(a_i - c_i, 1e-300)
+        lo = ca.SX(0)
+        for _ in range(iterations):
+            mid = (lo + hi) / 2
+            ok = stable(mid)
+            lo = ca.if_else(ok, mid, lo)
+            hi = ca.if_else(ok, hi, mid)
+        out = ca.fmin(out, ca.if_else(damped, lo, ca.inf))
+    return out
+
+
 def desired_mrp(cmd: Px4Command):
     """The MRP of the attitude setpoint (``R(sigma_d) = R_sp^T``), for the output
     ``sigma_c``."""

@@ -81,7 +81,14 @@ def step_bound(P: Symbols):
     (zero-order hold) while the rate integrates them, so a rate error decays
     by the factor ``1 - h a_i`` per step: stable for ``h < 2 / a_i`` (the
     README's ``h < 2 J_1/Q_r`` for the paper's gains, less the small feedthrough
-    terms).  +inf when no mode is damped by the controller."""
+    terms; Lee et al.'s law, ``controller_variant = 2``, has the same first-order
+    rate loop).  For the PX4-style cascade (``controller_variant = 3``) the bound of
+    its second-order rate loop (:func:`model.baseline_px4.rate_loop_step_bound`).
+    +inf when no mode is damped by the controller."""
     a = rate_loop_rates(P)
     a_max = ca.mmax(a)
-    return ca.if_else(a_max > 0, 2 / ca.fmax(a_max, 1e-300), ca.inf)
+    first_order = ca.if_else(a_max > 0, 2 / ca.fmax(a_max, 1e-300), ca.inf)
+    # the PX4-style cascade's D term has a low-pass of its own: its rate loop is of
+    # second order per axis (model/baseline_px4.py, rate_loop_step_bound)
+    return ca.if_else(P.controller_variant > 2.5, baseline_px4.rate_loop_step_bound(a, P),
+                      first_order)

@@ -587,6 +587,15 @@ def _baseline_rows(table: tuple[Param, ...]) -> tuple[Param, ...]:
 
 PARAMS += _baseline_rows(PARAMS)
 
+#: The laws ``controller_variant`` selects: value -> (short name, what flies a start
+#: outside the cone of Section VI).  Read by the figures and the comparison's report.
+CONTROLLER_VARIANTS: Mapping[int, tuple[str, str]] = {
+    0: ("the paper's laws", "Section VI's up-down recovery"),
+    1: ("the limits-aware variant", "the variant's flip-and-brake recovery"),
+    2: ("Lee et al. 2010 (geometric, SE(3))", "no recovery law: Lee et al.'s law itself"),
+    3: ("PX4-style cascade", "no recovery law: the cascade itself"),
+}
+
 #: Parameter names in vector order.
 NAMES: tuple[str, ...] = tuple(p.name for p in PARAMS)
 BY_NAME: Mapping[str, Param] = {p.name: p for p in PARAMS}

@@ -333,7 +333,9 @@ def _cmd_fly(args: argparse.Namespace) -> int:
     na = metrics.unavailable(log, m)
     goal = metrics.goal(log, sc.goal_tolerance)
     companion = None
-    if args.compare and values["use_recovery"] == 1:
+    # the twin without recovery: only the paper's law and the variant have a recovery law
+    # (the baselines, controller_variant 2 and 3, fly every start with their own law)
+    if args.compare and values["use_recovery"] == 1 and values["controller_variant"] < 2:
         other = flight.fly(sc, overrides={**sets, "use_recovery": 0},
                            progress=f"flying {sc.name} without recovery", **kw)
         warn.report(other.fmu_warnings)
@@ -673,7 +675,8 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--no-plots", dest="plots_off", action="store_true",
                    help="do not draw figures")
     f.add_argument("--no-compare", dest="compare", action="store_false",
-                   help="do not also fly the flight without recovery for Figs 6 and 10")
+                   help="do not also fly the flight without recovery for Figs 6 and 10 "
+                        "(flown only for controller_variant 0 and 1)")
     f.set_defaults(func=_cmd_fly)
 
     c = sub.add_parser(

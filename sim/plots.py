@@ -22,6 +22,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from mrpquad.model import params as ptable  # noqa: E402
 from mrpquad.model.plant import max_motor_thrust  # noqa: E402
 
 from .ekf import mrp_error  # noqa: E402
@@ -377,7 +378,7 @@ def fig_recovery(log):
                        label=f"hand-over ({t_h:.3f} s)" if i == 0 else None)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper right", ncol=2 if i == 3 else 1)
-    what = "Section VI" if not v["controller_variant"] else "the variant's flip-and-brake"
+    what = ptable.CONTROLLER_VARIANTS[int(v["controller_variant"])][1]
     axs[0].set_title(f"the recovery ({what}): the first {w:g} s")
     fig.tight_layout()
     return fig

@@ -575,11 +575,29 @@ def test_baselines_wrench_through_the_fmu(quadrotor_fmu):
 
 
 # ============================================================ the sampled loop's bound
+def _second_order_bound(a, bD, w_d):
+    """The cascade's rate-loop bound by plain numpy: the first h on a fine grid (then
+    refined by bisection on the eigenvalues) at which M(h) = [[1 - h a, h bD],
+    [alpha, 1 - alpha]] has an eigenvalue on or outside the unit circle."""
+    def rho(h):
+        al = 1 - math.exp(-w_d * h)
+        return np.abs(np.linalg.eigvals([[1 - h * a, h * bD], [al, 1 - al]])).max()
+    hs = np.linspace(1e-6, 2 / (a - bD), 20001)
+    k = next(i for i, h in enumerate(hs) if rho(h) >= 1)
+    lo, hi = hs[k - 1], hs[k]
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if rho(mid) < 1 else (lo, mid)
+    return lo
+
+
 def test_step_bound_of_the_baselines_has_its_closed_form():
-    """control_step_bound for variants 2 and 3: the fastest rate-loop mode at hover
+    """control_step_bound for variants 2 and 3.  The fastest rate-loop mode at hover
     is, for Lee, ``k_Omega / J_i`` plus ``k_v / m`` on the tilt axes (the exact
     feed-forward of Omega_d_dot damps the rate through the thrust direction's
-    curvature) and, for the cascade, ``tau_max,i (K_P + K_D w_d) / J_i``."""
+    curvature), and the bound is ``2 / a``; for the cascade ``a_i = tau_max,i (K_P +
+    K_D w_d) / J_i``, and the bound is that of its second-order rate loop (the D
+    term's low-pass), found here by the eigenvalues of the per-axis map."""
     fn = registry.get("control_step_bound")
     v = params.defaults()
     for over in ({}, {"lee_k_Omega": 0.4, "lee_k_v": 1.0, "J_1": 6e-3}):
@@ -590,19 +608,52 @@ def test_step_bound_of_the_baselines_has_its_closed_form():
                          vals["lee_k_Omega"] / vals["J_3"]])
         assert np.allclose(a, want, rtol=1e-12)
         assert math.isclose(h[0], 2 / want.max(), rel_tol=1e-12)
-    for over in ({}, {"px4_rate_p_rp": 0.3, "px4_rate_d_rp": 0.0, "px4_dgyro_cutoff": 60.0}):
+    for over in ({}, {"px4_rate_p_rp": 0.3, "px4_rate_d_rp": 0.001, "px4_dgyro_cutoff": 60.0},
+                 {"px4_rate_d_rp": 0.0}, {"baseline_ndo": 1}):
         vals = {**v, **over}
         h, a = (col(o) for o in fn(pvec(controller_variant=3, **over)))
         F_max = vals["r"] * vals["m"] * vals["g"] / 4
         wd = 2 * math.pi * vals["px4_dgyro_cutoff"]
-        want = np.array([2 * vals["d"] * F_max * (vals["px4_rate_p_rp"] + vals["px4_rate_d_rp"] * wd)
-                         / vals["J_1"],
-                         2 * vals["d"] * F_max * (vals["px4_rate_p_rp"] + vals["px4_rate_d_rp"] * wd)
-                         / vals["J_2"],
-                         2 * vals["c"] * F_max * (vals["px4_rate_p_yaw"] + vals["px4_rate_d_yaw"] * wd)
-                         / vals["J_3"]])
+        tau = np.array([2 * vals["d"] * F_max] * 2 + [2 * vals["c"] * F_max])
+        J = np.array([vals["J_1"], vals["J_2"], vals["J_3"]])
+        KP = np.array([vals["px4_rate_p_rp"]] * 2 + [vals["px4_rate_p_yaw"]])
+        KD = np.array([vals["px4_rate_d_rp"]] * 2 + [vals["px4_rate_d_yaw"]])
+        want = tau * (KP + KD * wd) / J + vals["baseline_ndo"] * vals["L_r"]
         assert np.allclose(a, want, rtol=1e-12)
-        assert math.isclose(h[0], 2 / want.max(), rel_tol=1e-12)
+        bounds = [_second_order_bound(want[i], tau[i] * KD[i] * wd / J[i], wd) for i in range(3)]
+        assert math.isclose(h[0], min(bounds), rel_tol=1e-9), (h, bounds)
+    print(f"\nstep bounds: Lee {1e3 * float(fn(pvec(controller_variant=2))[0]):.2f} ms, "
+          f"PX4-style {1e3 * float(fn(pvec(controller_variant=3))[0]):.3f} ms")
+
+
+def _kick_growth(variant, h):
+    """Hover with a roll-rate kick of 0.5 rad/s through Quadrotor.fmu at the step h,
+    motors unlimited, true attitude: |omega| after 0.3 s over the kick, and the
+    FMU's warnings."""
+    from mrpquad.sim import flight, scenarios
+    sc = scenarios.Scenario(name="kick", description="a roll-rate kick at hover",
+                            params={"attitude_source": 0, "use_recovery": 0,
+                                    "use_motor_limits": 0, "controller_variant": variant},
+                            start={"p_z": 5.0, "omega_1": 0.5}, reference="hover",
+                            reference_args={"x": 0.0, "y": 0.0, "z": 5.0}, disturbance="none",
+                            duration=0.3, transient=0.3)
+    log = flight.fly(sc, rate=1 / h, estimator="none", allow_unstable_rate=True)
+    w = log.columns(["omega_1", "omega_2", "omega_3"])
+    return float(np.linalg.norm(w[-1]) / 0.5), log.fmu_warnings
+
+
+@pytest.mark.parametrize("variant", [2, 3], ids=["Lee", "PX4-style"])
+def test_step_bound_of_the_baselines_is_their_stability_limit(variant):
+    """Through the FMU: 5 % inside the bound a rate kick decays, 5 % outside it grows
+    (and the FMU warns, once); the bound is the loop's own limit."""
+    from mrpquad.sim import flight
+    h_max = flight.step_bound(params.resolved({"controller_variant": variant})).value
+    inside, w_in = _kick_growth(variant, 0.95 * h_max)
+    outside, w_out = _kick_growth(variant, 1.05 * h_max)
+    print(f"\nvariant {variant}: bound {1e3 * h_max:.3f} ms; |omega| after 0.3 s "
+          f"x{inside:.2f} at 0.95 h_max, x{outside:.2f} at 1.05 h_max")
+    assert inside < 0.5 and outside > 1.5
+    assert w_in == [] and len(w_out) == 1 and "stability bound" in w_out[0]
 
 
 # ============================================================ the paper's path untouched
@@ -769,3 +820,25 @@ def test_baseline_tracks_the_figure8_from_a_level_start(variant):
     assert log.stopped is None and goal.met, goal.reason
     assert m["tracking_rms"] < 0.02
     assert log.values["use_motor_limits"] == 1 and m["F_max"] <= 4.02 + 1e-9
+
+
+def test_fly_a_baseline_from_the_command_line(tmp_path, capsys):
+    """``mrpquad fly --set controller_variant=2|3``: the run records the variant, flies
+    no twin without recovery (the baselines have no recovery law: it would be the same
+    flight), names the law in the recovery figure's title and judges the goal (Lee
+    with the observers fed forward meets it on the paper's limited flight; the
+    cascade with PX4's default gains does not within 12 s: exit 3)."""
+    import json
+    from mrpquad.sim import cli
+    for variant, ndo, want in ((2, 1, 0), (3, 0, 3)):
+        out = tmp_path / f"v{variant}"
+        code = cli.main(["fly", "--scenario", "paper-limited", "--duration", "12",
+                         "--set", f"controller_variant={variant}", "--set", f"baseline_ndo={ndo}",
+                         "--out", str(out)])
+        capsys.readouterr()
+        summary = json.loads((out / "summary.json").read_text())
+        assert code == want, summary["goal"]
+        assert summary["parameters"]["controller_variant"] == variant
+        assert "comparison" not in summary and "recovery_comparison.png" not in summary["figures"]
+        assert "recovery.png" in summary["figures"]
+        assert summary["metrics"]["recovery_end"] is None   # never on

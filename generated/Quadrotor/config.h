@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_GUID "{ec6a3de8-33cf-5a6e-b100-6d4f59c97d2c}"
+#define MODEL_GUID "{8fa26089-9149-5ebd-9cbd-125c3de81f95}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 0 /* Model Exchange: model_derivatives */

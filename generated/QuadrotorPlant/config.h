@@ -9,7 +9,7 @@
 #define FMI_VERSION 2
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_GUID "{0c2ab598-178f-5e2e-897c-7e5434e70b0b}"
+#define MODEL_GUID "{889527e2-bd43-59ad-be17-893c01bbcc7a}"
 
 /* capabilities: 1 when the model implements the hooks (codegen/c/fmu.h) */
 #define HAS_MODEL_EXCHANGE 1 /* Model Exchange: model_derivatives */

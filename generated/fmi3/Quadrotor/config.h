@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER Quadrotor
 #define MODEL_IDENTIFIER_STRING "Quadrotor"
-#define MODEL_INSTANTIATION_TOKEN "{645c72c7-df4a-5838-8b09-795914907bf3}"
+#define MODEL_INSTANTIATION_TOKEN "{eebdc509-354d-5e11-81a1-71554b136b62}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX Quadrotor_fmi3_

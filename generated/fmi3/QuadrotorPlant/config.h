@@ -9,7 +9,7 @@
 #define FMI_VERSION 3
 #define MODEL_IDENTIFIER QuadrotorPlant
 #define MODEL_IDENTIFIER_STRING "QuadrotorPlant"
-#define MODEL_INSTANTIATION_TOKEN "{e3b80a7e-6fd9-5828-a228-d74bc086d9f7}"
+#define MODEL_INSTANTIATION_TOKEN "{0489a945-d5c1-55ff-b8fc-180ba48e37e5}"
 /* the symbols shared between the translation units: apart from those of the
  * FMI 2.0 build of the same model (both can be linked into one binary) */
 #define FMU_SYMBOL_PREFIX QuadrotorPlant_fmi3_

@@ -45,6 +45,30 @@ def test_c_loop_equals_the_python_loop_bit_for_bit(name, estimator, log_every, p
     _same(ref, fast)
 
 
+@pytest.mark.parametrize("variant, estimator, params", [
+    (2, "fused", {}),                                     # Lee et al., the EKF in the loop
+    (3, "fused", {"use_motor_limits": 1}),                # the PX4-style cascade, limited
+    (2, "none", {"attitude_source": 0, "baseline_ndo": 1}),
+    (3, "none", {"attitude_source": 0, "baseline_ndo": 1}),
+])
+def test_the_baselines_fly_the_c_loop_bit_for_bit(variant, estimator, params):
+    # the figure-8 from a level start: the reference's jerk and snap (inputs j_d, s_d,
+    # which Lee's Omega_d and its derivative read) are rows of the input block too
+    sc = scenarios.get("paper")
+    sc = replace(sc, start={"p_x": 0.0, "p_y": 0.0, "p_z": 10.0})
+    kw = dict(duration=5.0, seed=7, estimator=estimator, log_every=3,
+              overrides={"controller_variant": variant, "use_recovery": 0, **params})
+    ref = flight.fly(sc, fast=False, **kw)
+    fast = flight.fly(sc, fast=True, **kw)
+    assert ref.stopped is None and ref.steps == 5000
+    assert "fast_loop" in fast.wall and "fast_loop" not in ref.wall
+    assert fast.values["controller_variant"] == variant
+    jerk = fast.columns([f"j_d_{a}" for a in "xyz"])
+    snap = fast.columns([f"s_d_{a}" for a in "xyz"])
+    assert np.abs(jerk).max() > 0.01 and np.abs(snap).max() > 0.005   # they are not zero
+    _same(ref, fast)
+
+
 def test_a_spinning_start_with_the_ekf_bit_for_bit():
     # a fast spin about body z with the estimator in the loop: attitude solutions
     # reported in the shadow set, the residual rule at work

@@ -32,7 +32,8 @@ def wilson(k: int, n: int, z: float = Z95) -> tuple[float, float]:
     d = 1.0 + z * z / n
     c = (p + z * z / (2 * n)) / d
     h = z / d * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return max(0.0, c - h), min(1.0, c + h)
+    # at k = 0 (k = n) the bound is exactly 0 (1): c - h (c + h) only to rounding
+    return (0.0 if k == 0 else max(0.0, c - h)), (1.0 if k == n else min(1.0, c + h))
 
 
 def _col(rows, name) -> np.ndarray:

@@ -400,18 +400,27 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     """``mrpquad campaign`` (and ``mrpquad robustness``, its short name for so3)."""
     from mrpquad.model import params as ptable
     from mrpquad.sim import campaign, flight, runfolder, spec as specmod, store
+    from mrpquad.sim import suite as suitemod
     if args.list:
         for name, path in specmod.campaigns().items():
             s = specmod.load(name)
             print(f"{name:<16} {s.description} ({s.n} draws x {len(s.variants)} variants; "
                   f"{path})")
+        for name, path in suitemod.suites().items():
+            s = suitemod.load(name)
+            print(f"{name:<16} {s.description} (a suite: {len(s.parts)} parts "
+                  f"({', '.join(p.name for p in s.parts)}) x {s.n} draws x "
+                  f"{len(s.variants)} variants; {path})")
         return 0
     if not args.campaign:
         raise UsageError("campaign: give NAME or SPEC.toml (see `mrpquad campaign --list`)")
+    if suitemod.find(args.campaign) is not None:
+        return _cmd_suite(args)
     try:
         spec = specmod.load(args.campaign)
         spec = specmod.with_overrides(spec, n=args.n, seed=args.seed, duration=args.duration,
                                       rate=args.rate, tolerance=args.tolerance,
+                                      transient=args.transient,
                                       estimator=True if args.estimator else None,
                                       allow_unstable_rate=(True if args.allow_unstable_rate
                                                            else None),
@@ -588,6 +597,81 @@ def _parents(scenario_names):
     return scenario, flight, seed
 
 
+def _cmd_suite(args: argparse.Namespace) -> int:
+    """``mrpquad campaign SUITE``: a campaign of several parts (sim/suite.py), e.g. compare."""
+    from mrpquad.model import params as ptable
+    from mrpquad.sim import campaign, flight, runfolder, spec as specmod, store
+    from mrpquad.sim import suite as suitemod
+    try:
+        su = suitemod.with_overrides(
+            suitemod.load(args.campaign), n=args.n, seed=args.seed, duration=args.duration,
+            rate=args.rate, tolerance=args.tolerance, transient=args.transient,
+            estimator=True if args.estimator else None,
+            allow_unstable_rate=True if args.allow_unstable_rate else None,
+            sets=specmod.parse_set(args.set))
+    except specmod.SpecError as exc:
+        raise UsageError(str(exc)) from None
+    if args.workers is not None and args.scheduler:
+        raise UsageError("--workers starts a LocalCluster; with --scheduler the cluster's "
+                         "workers fly")
+    for p in su.parts:   # every part's variants against the bounds, as a campaign's
+        for i in range(len(p.spec.variants)):
+            sc = p.spec.flight(i).scenario
+            _check_flight(args, _check_sets(ptable.resolved, sc.params), sc.duration, sc.rate)
+    out = _check_out(Path("runs") / su.name if args.out is None else args.out)
+    try:
+        suitemod.check_out(out, su)
+    except (store.FolderError, runfolder.OutFolderError) as exc:
+        raise UsageError(str(exc)) from None
+    security = _security(args)
+    if args.scheduler is None:
+        _ensure_built()
+    print(f"campaign {su.name}: a suite of {len(su.parts)} parts x {su.n} draws x "
+          f"{len(su.variants)} variants ({su.flights} flights): "
+          + ", ".join(f"{p.name} ({p.spec.scenario}, {p.spec.as_dict()['duration']:g} s)"
+                      for p in su.parts))
+    sys.stdout.flush()
+    try:
+        r = suitemod.run(su, out, workers=args.workers, scheduler=args.scheduler,
+                         security=security, timeout=args.timeout, report=not args.plots_off,
+                         connect_timeout=args.connect_timeout,
+                         command=" ".join(["mrpquad"] + args.argv))
+    except (campaign.SchedulerError, store.FolderError, runfolder.OutFolderError) as exc:
+        raise UsageError(str(exc)) from None
+    except campaign.CampaignError as exc:
+        _stderr(f"mrpquad {args.command}: {exc}")
+        return 1
+    except KeyboardInterrupt:
+        _stderr(f"mrpquad: interrupted; the parts flown so far are in {out}/; run the same "
+                f"command to resume")
+        return 130
+    _Warnings(args.command, getattr(args, "rate_said", False)).report(
+        w for row in r.rows for w in (row.get("fmu_warnings") or "").split("\n") if w)
+    print(f"campaign {su.name}: {len(r.rows)} flights ({r.flown} flown now) in "
+          f"{time.perf_counter() - args.t_start:.1f} s")
+    for part, by_variant in r.summary["parts"].items():
+        print(f" {part}:")
+        for label, v in by_variant.items():
+            lo, hi = v["wilson95"]
+            worst = v["height_lost_max"]
+            worst = (f"over {flight.DIVERGENCE_DISTANCE:g} m (diverged)"
+                     if worst is not None and worst >= flight.DIVERGENCE_DISTANCE
+                     else f"{_g(worst)} m")
+            print(f"  {label}: success {100 * v['success_rate']:.1f} % [{100 * lo:.1f}, "
+                  f"{100 * hi:.1f}] ({v['successes']}/{v['flights']}), height lost median "
+                  f"{_g(v['height_lost_median'])} m, worst {worst}, tracking RMS median "
+                  f"{_g(v['tracking_rms_median'])} m")
+    print(f"wrote {out}/ (results.parquet, summary.json, report.md"
+          f"{', figures/' if not args.plots_off else ''}, one folder per part)")
+    errors = sum(c for v in r.summary["parts"]["all parts"].values()
+                 for k, c in v["failures"].items() if k in ("raised", "timeout", "hung", "killed"))
+    if errors:
+        _stderr(f"mrpquad {args.command}: {errors} flights could not be flown to their end "
+                f"(raised, timed out, hung or killed their worker): see report.md")
+        return 1
+    return 0
+
+
 def _campaign_options(p: argparse.ArgumentParser, out_default: str) -> None:
     """The options of ``campaign`` and ``robustness`` (the spec's value where not given)."""
     _num(p, "--n", int, help="draws (flights: N times the variants; default: the spec's)",
@@ -601,6 +685,9 @@ def _campaign_options(p: argparse.ArgumentParser, out_default: str) -> None:
     _num(p, "--tolerance", help="distance from the reference at the end that counts as "
                                 "success, m (default: the spec's, 0.05)", lower=0.0,
          lower_open=True, metavar="M")
+    _num(p, "--transient", help="the tracking RMS is measured after this, s (default: the "
+                                "spec's, else the scenario's)", lower=0.0, lower_open=True,
+         metavar="S")
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="fix a value for every flight: a parameter (`mrpquad params`), a start "
                         "value or reference./disturbance.ARG; a vector as a,b,c (repeatable)")
@@ -687,7 +774,10 @@ def parser() -> argparse.ArgumentParser:
                     "row per flight, as they come), summary.json, report.md and figures/ into "
                     "--out. Re-running into the same folder flies only what is missing.")
     c.add_argument("campaign", nargs="?", metavar="NAME|SPEC.toml",
-                   help="a built-in campaign or a TOML spec file")
+                   help="a built-in campaign or a TOML spec file; a suite of several parts "
+                        "(e.g. compare: every controller_variant on the same draws over "
+                        "several base scenarios) writes one folder per part and the table "
+                        "over them")
     c.add_argument("--list", action="store_true", help="list the built-in campaigns")
     _campaign_options(c, "runs/NAME")
     c.set_defaults(func=_cmd_campaign)

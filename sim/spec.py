@@ -10,6 +10,7 @@ file there)::
     n = 500                          # draws (flights: n times the variants)
     seed = 0
     duration = 15.0                  # s (default: the scenario's)
+    transient = 10.0                 # s: tracking RMS after this (default: the scenario's)
     tolerance = 0.05                 # m: success = upright and this close at the end
     estimator = false                # true: sensors and the MRP-EKF in the loop
 
@@ -91,7 +92,8 @@ _ARGS = {"uniform": ({"low", "high"}, set()),
          "grid": (set(), {"values", "low", "high", "num"}),
          "uniform_so3": (set(), set()),
          "isotropic": ({"magnitude"}, set())}
-_TOP = {"description", "scenario", "n", "seed", "duration", "rate", "tolerance", "estimator",
+_TOP = {"description", "scenario", "n", "seed", "duration", "transient", "rate", "tolerance",
+        "estimator",
         "allow_unstable_rate", "set", "draw", "fixed", "variants"}
 #: label of a draw that no [[fixed]] entry gives
 RANDOM_LABEL = "random"
@@ -264,6 +266,9 @@ class CampaignSpec:
     description: str = ""
     duration: float | None = None
     rate: float | None = None
+    #: the time after which the tracking RMS is measured (None: the scenario's, at most
+    #: the duration)
+    transient: float | None = None
     tolerance: float = 0.05
     estimator: bool = False
     #: fly even where the rate breaks the sampled controller's stability bound
@@ -314,7 +319,8 @@ class CampaignSpec:
 
     def as_dict(self) -> dict:
         base = self.base
-        return _plain({
+        extra = {} if self.transient is None else {"transient": self.transient}
+        return _plain({**extra,
             "name": self.name, "description": self.description, "source": self.source,
             "scenario": self.scenario, "n": self.n, "seed": self.seed,
             "duration": base.duration if self.duration is None else self.duration,
@@ -382,7 +388,8 @@ class CampaignSpec:
                      reference_args=ref_args, disturbance_args=dist_args,
                      duration=base.duration if self.duration is None else self.duration,
                      rate=base.rate if self.rate is None else self.rate)
-        sc = replace(sc, transient=min(base.transient, sc.duration))
+        transient = base.transient if self.transient is None else self.transient
+        sc = replace(sc, transient=min(transient, sc.duration))
         return Flight(flight=flight, draw=draw, variant=vi, variant_label=variant.label,
                       label=label, scenario=sc, estimator=self.estimator,
                       seed=self.sensor_seed(draw), tolerance=self.tolerance, columns=columns)
@@ -645,7 +652,7 @@ class _Reader:
         kw: dict[str, Any] = {"name": name, "scenario": sc_name, "source": self.file}
         kw["n"] = self.number(("n",), data.get("n", 100), integer=True, positive=True)
         kw["seed"] = self.number(("seed",), data.get("seed", 0), integer=True, nonneg=True)
-        for key in ("duration", "rate"):
+        for key in ("duration", "rate", "transient"):
             if key in data:
                 kw[key] = self.number((key,), data[key], positive=True)
         kw["tolerance"] = self.number(("tolerance",), data.get("tolerance", 0.05),
@@ -788,9 +795,17 @@ def from_dict(data: Mapping, *, name: str, where: str = "spec") -> CampaignSpec:
     return _Reader(where, None).spec(copy.deepcopy(dict(data)), name)
 
 
+def is_suite(data: Mapping) -> bool:
+    """Whether TOML data is a suite of several parts (``[[parts]]``, :mod:`sim.suite`)
+    rather than one campaign."""
+    return "parts" in data
+
+
 def campaigns() -> dict[str, Path]:
-    """The built-in campaigns: name -> TOML file."""
-    return {p.stem: p for p in sorted(CAMPAIGN_DIR.glob("*.toml"))}
+    """The built-in campaigns of one base scenario: name -> TOML file (the files
+    with ``[[parts]]`` are suites: :func:`sim.suite.suites`)."""
+    return {p.stem: p for p in sorted(CAMPAIGN_DIR.glob("*.toml"))
+            if not is_suite(tomllib.loads(p.read_text()))}
 
 
 def load(name_or_path: str) -> CampaignSpec:
@@ -832,7 +847,8 @@ def parse_set(items: Sequence[str]) -> dict[str, list[float]]:
 
 def with_overrides(spec: CampaignSpec, *, n: int | None = None, seed: int | None = None,
                    duration: float | None = None, rate: float | None = None,
-                   tolerance: float | None = None, estimator: bool | None = None,
+                   tolerance: float | None = None, transient: float | None = None,
+                   estimator: bool | None = None,
                    allow_unstable_rate: bool | None = None,
                    sets: Mapping | None = None) -> CampaignSpec:
     """The spec with the command line's values; ``sets`` (from :func:`parse_set`)
@@ -841,7 +857,8 @@ def with_overrides(spec: CampaignSpec, *, n: int | None = None, seed: int | None
         raise SpecError(f"--n = {n} violates n >= 1")
     if seed is not None and not seed >= 0:
         raise SpecError(f"--seed = {seed} violates seed >= 0")
-    for opt, v in (("--duration", duration), ("--rate", rate), ("--tolerance", tolerance)):
+    for opt, v in (("--duration", duration), ("--rate", rate), ("--tolerance", tolerance),
+                   ("--transient", transient)):
         if v is not None and not (v > 0 and math.isfinite(v)):
             raise SpecError(f"{opt} = {v:g} violates {opt[2:]} > 0")
     values = dict(spec.values)
@@ -885,6 +902,7 @@ def with_overrides(spec: CampaignSpec, *, n: int | None = None, seed: int | None
                   duration=spec.duration if duration is None else float(duration),
                   rate=spec.rate if rate is None else float(rate),
                   tolerance=spec.tolerance if tolerance is None else float(tolerance),
+                  transient=spec.transient if transient is None else float(transient),
                   estimator=spec.estimator if estimator is None else bool(estimator),
                   allow_unstable_rate=(spec.allow_unstable_rate if allow_unstable_rate is None
                                        else bool(allow_unstable_rate)))

@@ -554,17 +554,21 @@ def _cdfs(plt, suite, rows, column, xlabel, path) -> str:
     ncol = min(3, len(parts))
     nrow = math.ceil(len(parts) / ncol)
     fig, axs = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 3.6 * nrow + 0.8), squeeze=False)
+    floor = 1e-4
     for ax, p in zip(axs.flat, parts):
+        top = 1.0
         for i, lab in enumerate(labels):
             x = _fin(_col([r for r in rows if r["part"] == p and r["variant"] == i], column))
             if not x.size:
                 continue
-            x = np.sort(np.maximum(x, 1e-4))
+            x = np.sort(np.maximum(x, floor))
+            top = max(top, float(x[-1]))
             ax.step(x, np.arange(1, x.size + 1) / x.size, where="post", color=colors[i],
                     label=lab)
         ax.set_xscale("log")
+        ax.set_xlim(0.7 * floor, 1.5 * top)   # whole decades: readable ticks
         ax.set_title(p, fontsize=9)
-        ax.set_xlabel(xlabel, fontsize=8)
+        ax.set_xlabel(f"{xlabel} (below {floor:g}: at {floor:g})", fontsize=8)
         ax.set_ylabel("share of flights", fontsize=8)
         ax.grid(alpha=0.3)
     for ax in list(axs.flat)[len(parts):]:
@@ -597,10 +601,13 @@ def _sweep(plt, suite, part, grid, rows, path) -> str:
             lo_.append(100 * lo)
             hi_.append(100 * hi)
             trk.append(_med(_col(rr, "tracking_rms")))
-        a1.plot(scale, ys, "o-", color=colors[i], label=lab)
-        a1.fill_between(scale, lo_, hi_, color=colors[i], alpha=0.12)
-        a2.plot(scale, trk, "o-", color=colors[i], label=lab)
-    a1.set_ylabel("success [%] (band: 95 % Wilson)")
+        # side by side about each point, so that equal rates stay apart
+        x = np.asarray(scale) + 0.05 * (i - (len(labels) - 1) / 2)
+        ys_ = np.asarray(ys)
+        a1.errorbar(x, ys_, yerr=[np.maximum(ys_ - lo_, 0), np.maximum(np.asarray(hi_) - ys_, 0)],
+                    fmt="o-", color=colors[i], label=lab, capsize=2, ms=4, lw=1)
+        a2.plot(scale, trk, "o-", color=colors[i], label=lab, ms=4, lw=1)
+    a1.set_ylabel("success [%] (95 % Wilson interval)")
     a1.set_ylim(-3, 103)
     a2.set_ylabel("median tracking RMS [m]")
     a2.set_yscale("log")

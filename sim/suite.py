@@ -42,8 +42,9 @@ its own), then writes ``DIR/results.parquet`` (every part's rows, the column
 ``part`` first; the columns a part does not draw are null in the other parts'
 rows), ``DIR/summary.json`` (the figures per part and variant, and over every
 part), ``DIR/report.md`` (the one table) and ``DIR/figures/`` (the variants
-overlaid).  ``DIR/suite.json`` says what the folder is: a changed suite needs
-a new folder, a larger ``n`` extends it.
+overlaid).  ``DIR/suite.json`` says what the folder is: a changed or removed
+part needs a new folder; a larger ``n`` or a new part extends it (the parts
+already flown are resumed, the new one flown).
 """
 from __future__ import annotations
 
@@ -257,8 +258,9 @@ def check_out(out: Path, suite: Suite) -> str:
                                 f"give another")
     old = json.loads((out / "suite.json").read_text()).get("identity", {})
     new = suite.identity()
-    if old != new:
-        diff = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
+    # the folder's parts must be parts of this suite, unchanged; a new part extends it
+    diff = sorted(k for k in old if old[k] != new.get(k))
+    if diff:
         raise store.FolderError(f"{out} holds the suite {suite.name!r} with other parts "
                                 f"(differs in {', '.join(diff)}); give a new --out")
     for p in suite.parts:

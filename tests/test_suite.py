@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from mrpquad.sim import campaign, cli, spec, suite
+from mrpquad.sim import campaign, cli, spec, store, suite
 
 pd = pytest.importorskip("pandas")
 
@@ -185,6 +185,30 @@ def test_a_small_compare_through_the_command_line(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "with other parts" in err, err
     assert sorted(p.name for p in out.iterdir()) == before
+
+
+def test_a_new_part_extends_a_suite_folder_and_a_changed_one_is_refused(tmp_path):
+    head = 'n = 2\nseed = 1\nduration = 0.5\n' + VARIANTS
+    a = '[[parts]]\nname = "a"\nscenario = "hover-upside-down"\n'
+    b = '[[parts]]\nname = "b"\nscenario = "paper"\n'
+    out = tmp_path / "s"
+    cl = campaign.connect(workers=1)
+    try:
+        first = suite.run(_suite(head + a), out, client=cl.client, progress=False,
+                          report=False)
+        assert first.flown == 4 and sorted(p.name for p in out.iterdir()) == \
+            [".mrpquad-run.json", "a", "report.md", "results.parquet", "suite.json",
+             "summary.json"]
+        both = suite.run(_suite(head + a + b), out, client=cl.client, progress=False,
+                         report=False)
+        assert both.parts["a"].flown == 0 and both.parts["b"].flown == 4
+        df = pd.read_parquet(out / "results.parquet")
+        assert sorted(df.part.unique()) == ["a", "b"] and len(df) == 8
+        with pytest.raises(store.FolderError, match="differs in a"):
+            suite.run(_suite(head + a.replace("hover-upside-down", "paper") + b), out,
+                      client=cl.client, progress=False, report=False)
+    finally:
+        cl.close()
 
 
 def test_a_suite_value_the_variants_set_is_refused(tmp_path, capsys):

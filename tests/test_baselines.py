@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 import sys
 from functools import lru_cache
+from types import SimpleNamespace
 
 import casadi as ca
 import numpy as np
@@ -237,16 +238,17 @@ def test_psi_is_one_minus_cos_of_the_angle_between_the_attitudes():
 
 @lru_cache(maxsize=None)
 def _lee_closed_loop():
-    """Continuous closed loop of the plant (motors unlimited) under Lee's law with the
-    true state, reference as a parameter-like input: ``x_dot = f(x, ref, p)``."""
+    """Continuous closed loop of the rigid body (motors unlimited, no lag: the law's
+    own loop) under Lee's law with the true state, reference as a parameter-like
+    input: ``x_dot = f(x, ref, p)``."""
     P = symbols()
-    x = ca.SX.sym("x", plant.NX)
+    x = ca.SX.sym("x", len(plant.RIGID_BODY))
     r = ca.SX.sym("ref", len(control.REFERENCE))
-    s = plant.STATES.split(x)
+    s = plant.RIGID_BODY.split(x)
     zero = ca.SX.zeros(3)
     cmd = baseline_lee.command(s.p, s.v, s.sigma, s.omega, r, zero, zero, P)
     F_m = plant.allocate(cmd.f, cmd.tau, P)
-    xdot = plant.ode(x, plant.INPUTS.assemble(F=F_m, d=zero, tau_d=zero), P)
+    xdot = plant.rigid_body_rhs(x, F_m, zero, zero, P)
     outs = [cmd.Psi, ca.dot(cmd.e_R, cmd.e_Omega), ca.vec(cmd.R_d), cmd.Omega_d,
             cmd.Omega_d_dot]
     return (ca.Function("xdot", [x, r, P.p], [xdot]),
@@ -275,7 +277,7 @@ def test_psi_derivative_is_e_R_dot_e_Omega_along_the_closed_loop(start):
     p = pvec(use_motor_limits=0, baseline_heading=30.0)
     sigma0 = [0.3, -0.2, 0.1] if start == "tilted" else \
         Rotation.from_rotvec([2.9, 0.3, 0.0]).as_mrp()
-    x = plant.STATES.assemble(p=[1.0, -0.5, 9.0], v=[0.5, 0.2, -0.3], sigma=sigma0,
+    x = plant.RIGID_BODY.assemble(p=[1.0, -0.5, 9.0], v=[0.5, 0.2, -0.3], sigma=sigma0,
                               omega=[0.5, -1.0, 0.3])
     refrow = lambda t: trajectories.figure8(np.array([t]))[0]
     f = lambda t, xx: col(xdot(xx, refrow(t), p))
@@ -307,7 +309,7 @@ def test_a_wrong_desired_rate_breaks_the_psi_identity():
     it misses by far more than the exact law does, on the same trajectory point."""
     xdot, out, _ = _lee_closed_loop()
     p = pvec(use_motor_limits=0)
-    x = plant.STATES.assemble(p=[1.0, -0.5, 9.0], v=[0.5, 0.2, -0.3], sigma=[0.3, -0.2, 0.1],
+    x = plant.RIGID_BODY.assemble(p=[1.0, -0.5, 9.0], v=[0.5, 0.2, -0.3], sigma=[0.3, -0.2, 0.1],
                               omega=[0.5, -1.0, 0.3])
     refrow = lambda t: trajectories.figure8(np.array([t]))[0]
     f = lambda t, xx: col(xdot(xx, refrow(t), p))
@@ -315,10 +317,10 @@ def test_a_wrong_desired_rate_breaks_the_psi_identity():
     psi = [col(out(_rk4(f, 0.0, x, s * delta), refrow(s * delta), p)[0])[0] for s in (-1, 1)]
     psi_fd = (psi[1] - psi[0]) / (2 * delta)
     vals = [col(o) for o in out(x, refrow(0.0), p)]
-    C = Rotation.from_mrp(plant.STATES.get(x, "sigma")).as_matrix()
+    C = Rotation.from_mrp(plant.RIGID_BODY.get(x, "sigma")).as_matrix()
     Rd = vals[2].reshape(3, 3, order="F")
     e_R = 0.5 * ref.vee(Rd.T @ C - C.T @ Rd)
-    wrong = float(e_R @ plant.STATES.get(x, "omega"))
+    wrong = float(e_R @ plant.RIGID_BODY.get(x, "omega"))
     assert abs(psi_fd - vals[1][0]) < 1e-6 * (1 + abs(psi_fd))
     assert abs(psi_fd - wrong) > 100 * abs(psi_fd - vals[1][0]) + 1e-3
 
@@ -331,7 +333,7 @@ def test_lee_closed_loop_at_hover_has_the_variants_poles():
     tilt axis, the variant's attitude bandwidth and damping (20 rad/s, 0.9)."""
     _, _, jac = _lee_closed_loop()
     v = params.defaults()
-    x = plant.STATES.assemble(p=[0, 0, 10.0], v=np.zeros(3), sigma=np.zeros(3),
+    x = plant.RIGID_BODY.assemble(p=[0, 0, 10.0], v=np.zeros(3), sigma=np.zeros(3),
                               omega=np.zeros(3))
     r = trajectories.hover(np.array([0.0]))[0]
     eig = np.linalg.eigvals(np.asarray(jac(x, r, pvec(use_motor_limits=0))))
@@ -413,23 +415,28 @@ def _sampled_loop():
     over the plant state and the cascade's own state (the other controller states
     held: with baseline_ndo = 0 they do not act on the baselines)."""
     P = symbols()
-    x = ca.SX.sym("x", plant.NX)
+    x = ca.SX.sym("x", len(plant.RIGID_BODY))
     xb = ca.SX.sym("xb", len(baseline_px4.STATES))
     h = ca.SX.sym("h")
     zero = ca.SX.zeros(3)
     rest = {n: zero for n in ("z_d", "z_tau", "sigma_c", "sigma_c_dot", "int_sigma_e",
                               "delta_omega_0")}
-    xc = controller.STATES.assemble(**rest, recovery_latch=0, initialised=1,
+    xc = controller.STATES.assemble(**rest, F_hat=ca.SX.zeros(4), heading=0,
+                                    recovery_latch=0, initialised=1,
                                     **dict(baseline_px4.STATES.split(xb)))
     u = closed_loop.INPUTS.assemble(p_d=ca.DM([0, 0, 10]), v_d=zero, a_d=zero, j_d=zero,
                                     s_d=zero, sigma_hat=zero, omega_hat=zero, d=zero,
                                     tau_d=zero)
-    s = plant.STATES.split(x)
+    s = plant.RIGID_BODY.split(x)
     u = closed_loop.INPUTS.assemble(
         p_d=ca.DM([0, 0, 10]), v_d=zero, a_d=zero, j_d=zero, s_d=zero,
         sigma_hat=s.sigma, omega_hat=s.omega, d=zero, tau_d=zero)
     Fm, xc_next, _ = closed_loop.control_sample(xc, x, u, P, h)
-    x_next = plant.step(x, plant.INPUTS.assemble(F=Fm, d=zero, tau_d=zero), P, h)
+    # the plant's step with its motor states idle (no lag by default: they act on nothing)
+    x_full = plant.STATES.assemble(**plant.RIGID_BODY.split(x), F_act=ca.SX.zeros(4))
+    x_next = plant.STATES.extract(
+        plant.step(x_full, plant.INPUTS.assemble(F=Fm, d=zero, tau_d=zero), P, h),
+        plant.RIGID_BODY)
     z = ca.vertcat(x, xb)
     z_next = ca.vertcat(x_next, controller.STATES.extract(xc_next, baseline_px4.STATES))
     return ca.Function("sampled_jacobian", [z, P.p, h], [ca.jacobian(z_next, z)])
@@ -554,7 +561,7 @@ def test_baselines_wrench_through_the_fmu(quadrotor_fmu):
             cases.append(c)
     jobs = []
     for c in cases:
-        start = {**plant.STATES.named(plant.STATES.assemble(
+        start = {**plant.RIGID_BODY.named(plant.RIGID_BODY.assemble(
             p=c["p"], v=c["v"], sigma=c["sigma"], omega=c["omega"]))}
         r = control.REFERENCE.named(c["ref"])
         inputs = {**r, **dict(zip(["sigma_hat_1", "sigma_hat_2", "sigma_hat_3"], c["sigma"])),
@@ -660,7 +667,7 @@ def test_step_bound_of_the_baselines_is_their_stability_limit(variant):
 @lru_cache(maxsize=None)
 def _step_fn():
     P = symbols()
-    xc, x = ca.SX.sym("xc", len(controller.STATES)), ca.SX.sym("x", plant.NX)
+    xc, x = ca.SX.sym("xc", len(controller.STATES)), ca.SX.sym("x", len(plant.RIGID_BODY))
     u, h = ca.SX.sym("u", closed_loop.NU), ca.SX.sym("h")
     return ca.Function("sample", [xc, x, u, P.p, h],
                        list(closed_loop.control_sample(xc, x, u, P, h)))
@@ -678,7 +685,7 @@ def test_baseline_parameters_leave_variants_0_and_1_bit_for_bit():
         *[n for n in controller.STATES.field_names if not n.startswith("px4_")])
     for variant in (0, 1):
         for k in range(30):
-            x = plant.STATES.assemble(p=rng.normal(0, 1, 3) + [0, 0, 10], v=rng.normal(0, 1, 3),
+            x = plant.RIGID_BODY.assemble(p=rng.normal(0, 1, 3) + [0, 0, 10], v=rng.normal(0, 1, 3),
                                       sigma=Rotation.random(random_state=rng).as_mrp(),
                                       omega=rng.normal(0, 3, 3))
             xc = controller.start() if k % 3 == 0 else np.concatenate(
@@ -714,7 +721,7 @@ def test_baselines_report_no_recovery_and_their_desired_attitude():
     cascade's thrust axis)."""
     fn = _step_fn()
     lee_fn = _law_fns()["lee"]
-    x = plant.STATES.assemble(p=[0, 0, 10.0], v=np.zeros(3), sigma=[1.0, 0, 0],
+    x = plant.RIGID_BODY.assemble(p=[0, 0, 10.0], v=np.zeros(3), sigma=[1.0, 0, 0],
                               omega=[0, 2.0, 0])
     r = trajectories.hover(np.array([0.0]))[0]
     u = closed_loop.INPUTS.assemble(**control.REFERENCE.split(r), sigma_hat=[1.0, 0, 0],
@@ -842,3 +849,33 @@ def test_fly_a_baseline_from_the_command_line(tmp_path, capsys):
         assert "comparison" not in summary and "recovery_comparison.png" not in summary["figures"]
         assert "recovery.png" in summary["figures"]
         assert summary["metrics"]["recovery_end"] is None   # never on
+
+
+# ============================================================ the realistic vehicle
+@pytest.mark.parametrize("variant", [2, 3], ids=["Lee", "PX4-style"])
+def test_baselines_fly_the_realistic_vehicle(variant):
+    """Issue 11's vehicle (scenario realistic: a 40 ms motor lag with the motors idle
+    at the start, drag, 10 % more mass and 10 % less inertia than the law believes),
+    true attitude, observers fed forward: the baselines command the motors and the
+    plant's thrust F_act follows the limited command by the exact first-order lag;
+    the C loop flies it bit for bit as the Python loop; each meets the goal."""
+    from mrpquad.model.plant import max_motor_thrust
+    from mrpquad.sim import flight, metrics, scenarios
+    sc = scenarios.get("realistic")
+    kw = dict(estimator="none", duration=20.0, seed=3,
+              overrides={"attitude_source": 0, "controller_variant": variant,
+                         "baseline_ndo": 1})
+    fast = flight.fly(sc, **kw)
+    ref = flight.fly(sc, fast=False, **kw)
+    assert np.array_equal(fast.outputs, ref.outputs, equal_nan=True)
+    v = fast.values
+    assert v["tau_motor"] == 0.04 and v["use_motor_limits"] == 1 and v["mass_error"] == 0.1
+    F = np.clip(fast.columns([f"F_{i}" for i in range(1, 5)]), 0.0,
+                max_motor_thrust(SimpleNamespace(**v)))
+    F_act = fast.columns([f"F_act_{i}" for i in range(1, 5)])
+    assert np.array_equal(F_act[0], np.zeros(4))            # idle at the start
+    decay = math.exp(-fast.h / v["tau_motor"])
+    assert np.allclose(F_act[1:], F[:-1] + (F_act[:-1] - F[:-1]) * decay, atol=1e-12)
+    assert np.abs(F - F_act).max() > 1.0                   # the lag is felt
+    goal = metrics.goal(fast, 0.05)
+    assert fast.stopped is None and goal.met, goal.reason

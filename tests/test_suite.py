@@ -24,7 +24,7 @@ def test_compare_parses_with_every_law_in_every_part():
     s = suite.load("compare")
     assert s.name == "compare" and suite.suites()["compare"].name == "compare.toml"
     assert "compare" not in spec.campaigns()   # not a campaign of one scenario
-    assert [p.name for p in s.parts] == ["paper", "paper-limited", "so3", "wind"]
+    assert [p.name for p in s.parts] == ["paper", "paper-limited", "realistic", "so3", "wind"]
     for p in s.parts:
         assert p.spec.n == s.n == 200 and p.spec.seed == 0 and p.spec.transient == 10.0
         laws = [(int(v.values["controller_variant"][0]),
@@ -34,6 +34,9 @@ def test_compare_parses_with_every_law_in_every_part():
     by = {p.name: p.spec for p in s.parts}
     assert by["paper"].base.params["use_motor_limits"] == 0
     assert by["paper-limited"].base.params["use_motor_limits"] == 1
+    # issue 11's vehicle: motor lag, drag, model error
+    real = by["realistic"].flight(0).scenario.params
+    assert real["tau_motor"] > 0 and real["mass_error"] > 0 and real["use_motor_limits"] == 1
     # so3 inherits the campaign so3: its scenario, duration, draws and special starts
     so3 = spec.load("so3")
     assert by["so3"].scenario == so3.scenario and by["so3"].duration == so3.duration
@@ -114,10 +117,10 @@ def test_a_small_compare_through_the_command_line(tmp_path, capsys):
     code = cli.main(args)
     text = capsys.readouterr()
     assert code == 0, text.err
-    assert "campaign compare: 288 flights (288 flown now)" in text.out
+    assert "campaign compare: 360 flights (360 flown now)" in text.out
     df = pd.read_parquet(out / "results.parquet")
-    assert len(df) == 4 * 12 * 6 and list(df.columns[:2]) == ["part", "flight"]
-    assert sorted(df.part.unique()) == ["paper", "paper-limited", "so3", "wind"]
+    assert len(df) == 5 * 12 * 6 and list(df.columns[:2]) == ["part", "flight"]
+    assert sorted(df.part.unique()) == ["paper", "paper-limited", "realistic", "so3", "wind"]
     # the law of each row: controller_variant, and baseline_ndo for the baselines
     for vi, (cv, ndo) in enumerate(LAWS):
         rows = df[df.variant == vi]
@@ -153,7 +156,7 @@ def test_a_small_compare_through_the_command_line(tmp_path, capsys):
     labels = [v["label"] for v in summ["variants"]]
     assert [v["controller_variant"] for v in summ["variants"]] == [c for c, _ in LAWS]
     report = (out / "report.md").read_text()
-    for part in ["paper", "paper-limited", "so3", "wind", "all parts"]:
+    for part in ["paper", "paper-limited", "realistic", "so3", "wind", "all parts"]:
         g = df if part == "all parts" else df[df.part == part]
         for vi, label in enumerate(labels):
             d = g[g.variant == vi]
@@ -169,8 +172,11 @@ def test_a_small_compare_through_the_command_line(tmp_path, capsys):
             assert st["saturation_share"] == pytest.approx(d.saturation_fraction.mean())
             assert st["upright_flights"] == int(d.upright_time.notna().sum())
             assert f"| {part} | {label} | {len(d)} | {100 * k / len(d):.1f} % [" in report
-    # the motors: unlimited in the paper part, limited elsewhere
+    # the motors: unlimited in the paper part, limited elsewhere; the realistic vehicle's
+    # rows fly its motor lag
     assert (df[df.part == "paper"].saturation_fraction == 0).all()
+    assert df[df.part == "realistic"].controller_variant.tolist() == \
+        df[df.part == "paper"].controller_variant.tolist()
     # the figures overlaying the variants
     names = suite.write_figures(s, df.to_dict("records"), tmp_path / "fig")
     assert names == ["success.png", "height_lost_cdf.png", "tracking_rms_cdf.png",
@@ -179,7 +185,7 @@ def test_a_small_compare_through_the_command_line(tmp_path, capsys):
         assert (tmp_path / "fig" / n).stat().st_size > 10_000
     # again: nothing to fly; a changed suite is refused, writing nothing
     assert cli.main(args) == 0
-    assert "288 flights (0 flown now)" in capsys.readouterr().out
+    assert "360 flights (0 flown now)" in capsys.readouterr().out
     before = sorted(p.name for p in out.iterdir())
     assert cli.main(args[:-2] + ["--seed", "1", "--out", str(out)]) == 2
     err = capsys.readouterr().err
@@ -224,4 +230,4 @@ def test_a_suite_value_the_variants_set_is_refused(tmp_path, capsys):
 def test_campaign_list_names_the_suite(capsys):
     assert cli.main(["campaign", "--list"]) == 0
     text = capsys.readouterr().out
-    assert "\ncompare " in text and "a suite: 4 parts (paper, paper-limited, so3, wind)" in text
+    assert "\ncompare " in text and "a suite: 5 parts (paper, paper-limited, realistic, so3, wind)" in text

@@ -141,7 +141,7 @@ def _warm_up() -> dict:
 def fly_one(spec: CampaignSpec, flight: int, timeout: float) -> dict:
     """Fly flight ``flight`` of ``spec`` here and return its row."""
     from . import flight as flight_mod
-    from .fastloop import FlightTimeout
+    from .stops import FlightTimeout
     f = spec.flight(flight)
     t0 = time.perf_counter()
     try:

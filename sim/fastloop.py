@@ -24,6 +24,8 @@ from typing import Callable
 
 import numpy as np
 
+from .stops import FlightDiverged, FlightTimeout, divergence_message
+
 #: steps per call of the C loop at most (a few ms of flight work)
 STEPS = 1024
 #: must match MRPQUAD_LOOP_MAX_BIND of flight_loop.h
@@ -35,10 +37,6 @@ CALLS = {1: "fmi2SetReal", 2: "fmi2GetReal", 3: "fmi2DoStep", 4: "fmi2GetReal"}
 
 _dp = ctypes.POINTER(ctypes.c_double)
 _NAN6 = np.full(6, np.nan)   # the record of an estimator without measurement or covariance
-
-
-class FlightTimeout(RuntimeError):
-    """A flight ran past its deadline (``deadline`` of :func:`sim.flight.fly`)."""
 
 
 class _Bind(ctypes.Structure):
@@ -237,7 +235,6 @@ def run(sim, inp, out, states, *, n: int, h: float, rows: Callable, estimator: E
     del keep
     if status == DONE:
         return where
-    from .flight import FlightDiverged, divergence_message
     k = where["k"]
     if status == FMI_ERROR:   # the messages of CoSimulation._call
         what = CALLS[L.failed_call]

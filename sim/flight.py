@@ -31,6 +31,7 @@ from mrpquad.model import closed_loop, params as ptable, plant
 from . import disturbances, scenarios, trajectories
 from .cosim import CoSimulation, FMUError
 from .progress import Progress
+from .stops import DIVERGENCE_DISTANCE, FlightDiverged, FlightTimeout, divergence_message
 
 STATE_NAMES = [s.name for s in plant.STATES]
 OUTPUT_NAMES = STATE_NAMES + [s.name for s in closed_loop.OUTPUTS]
@@ -48,8 +49,6 @@ CSV_UNITS = {"t": "s",
              **{n: "1" for n in STD_NAMES[:3]}, **{n: "rad/s" for n in STD_NAMES[3:]}}
 #: controller outputs of the FMU: a row holds the sample applied from its own time on
 CONTROLLER_NAMES = [s.name for s in closed_loop.OUTPUTS]
-#: a flight is stopped as diverged when the vehicle is this far from the reference, m
-DIVERGENCE_DISTANCE = 1e3
 #: steps between two divergence checks (and progress updates)
 CHECK_EVERY = 50
 #: reference and disturbance rows generated at a time
@@ -59,10 +58,6 @@ MAX_STEPS = 10 ** 9
 #: the most rows a log keeps by default (:func:`default_log_every`): 250,000 rows
 #: of the 64 columns are 128 MB
 MAX_ROWS = 250_000
-
-
-class FlightDiverged(RuntimeError):
-    pass
 
 
 class UnstableRate(ValueError):
@@ -355,12 +350,6 @@ def c_loop_refusal(estimator: str, values: dict, rate: float) -> str | None:
 
 
 # ----------------------------------------------------------------- the flight
-def divergence_message(p, t: float) -> str:
-    """Why a flight at position ``p`` at time ``t`` was stopped."""
-    return (f"flight diverged at t = {t:.3f} s: the vehicle is more than "
-            f"{DIVERGENCE_DISTANCE:g} m from the reference (p = {p})")
-
-
 def _check_divergence(p, p_d, t: float) -> None:
     e = p - p_d
     if not (e @ e <= DIVERGENCE_DISTANCE ** 2):  # also catches NaN
@@ -448,7 +437,7 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
         instead of a new one (the campaign workers).
     deadline : float, optional
         A ``time.perf_counter()`` value: a flight still running then raises
-        :class:`sim.fastloop.FlightTimeout`.
+        :class:`sim.stops.FlightTimeout`.
     """
     from mrpquad.codegen import fmu_path as built_fmu
 
@@ -512,7 +501,6 @@ def fly(scenario: scenarios.Scenario, duration: float | None = None, rate: float
                     _check_divergence(y[_I_P:_I_P + 3], vals[0:3], k * h)
                     bar.update(k)
                     if deadline is not None and time.perf_counter() > deadline:
-                        from .fastloop import FlightTimeout
                         raise FlightTimeout(f"the flight passed its time limit at t = "
                                             f"{k * h:.6g} s (step {k} of {n})")
                 # y holds the state at t_k and, until the read below, the sample at

@@ -14,31 +14,36 @@ from mrpquad.model import params
 MODEL_DIR = Path(params.__file__).parent
 
 
-def _model_imports() -> dict[str, set[str]]:
-    """module -> the model modules it imports (at any depth of the file, functions too)."""
-    mods = {p.stem for p in MODEL_DIR.glob("*.py") if p.stem != "__init__"}
+def _imports(package: str) -> dict[str, set[str]]:
+    """module -> the modules of ``mrpquad.<package>`` it imports (at any depth of the
+    file, functions too: a deferred import is a dependency all the same)."""
+    pkg_dir = MODEL_DIR.parent / package
+    prefix = f"mrpquad.{package}"
+    mods = {p.stem for p in pkg_dir.glob("*.py") if p.stem != "__init__"}
     graph: dict[str, set[str]] = {m: set() for m in mods}
     for m in mods:
-        tree = ast.parse((MODEL_DIR / f"{m}.py").read_text())
+        tree = ast.parse((pkg_dir / f"{m}.py").read_text())
         for node in ast.walk(tree):
             names: list[str] = []
             if isinstance(node, ast.ImportFrom):
                 if node.level == 1:  # from . import a, b / from .a import x
                     names = [node.module] if node.module else [a.name for a in node.names]
-                elif node.module and node.module.startswith("mrpquad.model"):
-                    rest = node.module[len("mrpquad.model"):].lstrip(".")
+                elif node.module and node.module.startswith(prefix):
+                    rest = node.module[len(prefix):].lstrip(".")
                     names = [rest] if rest else [a.name for a in node.names]
             elif isinstance(node, ast.Import):
-                names = [a.name[len("mrpquad.model."):] for a in node.names
-                         if a.name.startswith("mrpquad.model.")]
+                names = [a.name[len(prefix) + 1:] for a in node.names
+                         if a.name.startswith(prefix + ".")]
             graph[m] |= {n.split(".")[0] for n in names if n and n.split(".")[0] in mods}
     return graph
 
 
-def test_model_modules_depend_one_way():
-    """No import cycle among the modules of model/ (a topological order exists), and
-    the laws do not know the sampled step or the FMU ports that use them."""
-    graph = _model_imports()
+def _model_imports() -> dict[str, set[str]]:
+    return _imports("model")
+
+
+def _assert_acyclic(graph: dict[str, set[str]]) -> list[str]:
+    """A topological order of ``graph``, or an AssertionError naming a cycle."""
     order, done = [], set()
 
     def visit(m, path):
@@ -52,6 +57,30 @@ def test_model_modules_depend_one_way():
 
     for m in sorted(graph):
         visit(m, [])
+    return order
+
+
+@pytest.mark.parametrize("package", ["sim", "codegen"])
+def test_sim_and_codegen_modules_depend_one_way(package):
+    """No import cycle among the modules of sim/ or codegen/ either: the two loops of
+    a flight share their stop conditions through ``sim.stops``, not each other."""
+    graph = _imports(package)
+    assert len(graph) > 3
+    _assert_acyclic(graph)
+    if package == "sim":
+        assert "flight" not in graph["fastloop"] and graph["stops"] == set()
+
+
+def test_the_cycle_check_finds_a_cycle():
+    with pytest.raises(AssertionError, match="import cycle: a -> b -> a"):
+        _assert_acyclic({"a": {"b"}, "b": {"a"}})
+
+
+def test_model_modules_depend_one_way():
+    """No import cycle among the modules of model/ (a topological order exists), and
+    the laws do not know the sampled step or the FMU ports that use them."""
+    graph = _model_imports()
+    _assert_acyclic(graph)
     assert {"control", "controller", "variant", "signals", "symbols"} <= set(graph)
     for law in ("control", "observer", "variant", "plant", "mrp", "ekf"):
         assert not graph[law] & {"controller", "closed_loop", "registry"}, law

@@ -149,6 +149,16 @@ def _f(x, fmt=".3g", unit="") -> str:
     return f"{x:{fmt}}{unit}"
 
 
+def figures_section(figures: list[str]) -> list[str]:
+    """The lines of a report's ``## Figures`` section (none without figures)."""
+    lines = []
+    if figures:
+        lines += ["", "## Figures", ""]
+        for name in figures:
+            lines += [f"![{name}](figures/{name})", ""]
+    return lines
+
+
 def _pct(s: dict) -> str:
     lo, hi = s["wilson95"]
     return (f"{100 * s['success_rate']:.2f} % [{_f(100 * lo, '.2f')}, {_f(100 * hi, '.2f')}]"
@@ -203,10 +213,7 @@ def render(spec, data: dict, figures: list[str]) -> str:
                  f"{_f(w['spin0_z'], '.2f')} rad/s | {_f(w['height_lost'])} m | "
                  f"{_f(w['upright_time'])} s | "
                  f"{'success' if w['success'] else w['reason']} |")
-    if figures:
-        L += ["", "## Figures", ""]
-        for name in figures:
-            L += [f"![{name}](figures/{name})", ""]
+    L += figures_section(figures)
     s = data["this_session"]
     L += ["## Runs", "", f"This run: {s['flown']} flights in {_f(s['wall_s'], '.1f')} s "
           f"(the whole command), {_f(s['flights_per_s'], '.1f')} flights/s, on "

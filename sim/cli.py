@@ -381,6 +381,23 @@ def _format_values(values: dict, marked: set) -> list[str]:
     return lines + [line.rstrip()]
 
 
+def _worst_height(worst, diverged: str) -> str:
+    """The worst height lost as printed: a flight stopped at the divergence distance
+    is said so (``diverged`` names it) rather than given as a height."""
+    from .stops import DIVERGENCE_DISTANCE
+    if worst is not None and worst >= DIVERGENCE_DISTANCE:
+        return f"over {DIVERGENCE_DISTANCE:g} m ({diverged})"
+    return f"{_g(worst)} m"
+
+
+def _engine_options(args, security) -> dict:
+    """The options a campaign and a suite take alike from the command line."""
+    return {"workers": args.workers, "scheduler": args.scheduler, "security": security,
+            "timeout": args.timeout, "report": not args.plots_off,
+            "connect_timeout": args.connect_timeout,
+            "command": " ".join(["mrpquad"] + args.argv)}
+
+
 def _security(args: argparse.Namespace):
     """``distributed`` security from the TLS options (None: dask's own config)."""
     files = {"tls_ca_file": args.tls_ca_file, "tls_client_cert": args.tls_cert,
@@ -399,7 +416,7 @@ def _security(args: argparse.Namespace):
 def _cmd_campaign(args: argparse.Namespace) -> int:
     """``mrpquad campaign`` (and ``mrpquad robustness``, its short name for so3)."""
     from mrpquad.model import params as ptable
-    from mrpquad.sim import campaign, flight, runfolder, spec as specmod, store
+    from mrpquad.sim import campaign, runfolder, spec as specmod, store
     from mrpquad.sim import suite as suitemod
     if args.list:
         for name, path in specmod.campaigns().items():
@@ -462,10 +479,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
         print("\n".join(_format_values(values, changed)))
     sys.stdout.flush()
     try:
-        r = campaign.run(spec, out, workers=args.workers, scheduler=args.scheduler,
-                         security=security, timeout=args.timeout, report=not args.plots_off,
-                         connect_timeout=args.connect_timeout,
-                         command=" ".join(["mrpquad"] + args.argv))
+        r = campaign.run(spec, out, **_engine_options(args, security))
     except (campaign.SchedulerError, store.FolderError, runfolder.OutFolderError) as exc:
         raise UsageError(str(exc)) from None
     except campaign.CampaignError as exc:
@@ -485,10 +499,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     for label, v in s["variants"].items():
         h = v["height_lost"]
         lo, hi = v["wilson95"]
-        worst = h["max"]
-        worst = (f"over {flight.DIVERGENCE_DISTANCE:g} m (a flight diverged)"
-                 if worst is not None and worst >= flight.DIVERGENCE_DISTANCE
-                 else f"{_g(worst)} m")
+        worst = _worst_height(h["max"], "a flight diverged")
         print(f"  {label}: success {100 * v['success_rate']:.2f} % [{100 * lo:.2f}, "
               f"{100 * hi:.2f}] ({v['successes']}/{v['flights']}), height lost median "
               f"{_g(h['median'])} m, p99 {_g(h['p99'])} m, max {worst} "
@@ -600,7 +611,7 @@ def _parents(scenario_names):
 def _cmd_suite(args: argparse.Namespace) -> int:
     """``mrpquad campaign SUITE``: a campaign of several parts (sim/suite.py), e.g. compare."""
     from mrpquad.model import params as ptable
-    from mrpquad.sim import campaign, flight, runfolder, spec as specmod, store
+    from mrpquad.sim import campaign, runfolder, spec as specmod, store
     from mrpquad.sim import suite as suitemod
     try:
         su = suitemod.with_overrides(
@@ -632,10 +643,7 @@ def _cmd_suite(args: argparse.Namespace) -> int:
                       for p in su.parts))
     sys.stdout.flush()
     try:
-        r = suitemod.run(su, out, workers=args.workers, scheduler=args.scheduler,
-                         security=security, timeout=args.timeout, report=not args.plots_off,
-                         connect_timeout=args.connect_timeout,
-                         command=" ".join(["mrpquad"] + args.argv))
+        r = suitemod.run(su, out, **_engine_options(args, security))
     except (campaign.SchedulerError, store.FolderError, runfolder.OutFolderError) as exc:
         raise UsageError(str(exc)) from None
     except campaign.CampaignError as exc:
@@ -653,10 +661,7 @@ def _cmd_suite(args: argparse.Namespace) -> int:
         print(f" {part}:")
         for label, v in by_variant.items():
             lo, hi = v["wilson95"]
-            worst = v["height_lost_max"]
-            worst = (f"over {flight.DIVERGENCE_DISTANCE:g} m (diverged)"
-                     if worst is not None and worst >= flight.DIVERGENCE_DISTANCE
-                     else f"{_g(worst)} m")
+            worst = _worst_height(v["height_lost_max"], "diverged")
             print(f"  {label}: success {100 * v['success_rate']:.1f} % [{100 * lo:.1f}, "
                   f"{100 * hi:.1f}] ({v['successes']}/{v['flights']}), height lost median "
                   f"{_g(v['height_lost_median'])} m, worst {worst}, tracking RMS median "

@@ -66,8 +66,9 @@ else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
 from . import spec as specmod
-from .campaign_report import Z95, _dist_text, wilson
+from .campaign_report import Z95, _dist_text, _f, figures_section, wilson
 from .spec import CampaignSpec, SpecError
+from .stops import DIVERGENCE_DISTANCE
 
 #: the keys of a suite's top level
 TOP = {"description", "n", "seed", "tolerance", "transient", "estimator", "rate", "duration",
@@ -416,14 +417,7 @@ def summarize(suite: Suite, rows: list[dict]) -> dict:
             "variants": variants, "parts": parts}
 
 
-def _f(x, fmt=".3g") -> str:
-    if x is None or (isinstance(x, float) and not math.isfinite(x)):
-        return "-"
-    return f"{x:{fmt}}"
-
-
 def render(suite: Suite, data: dict, figures: list[str]) -> str:
-    from .flight import DIVERGENCE_DISTANCE
     L = [f"# Suite `{suite.name}`", ""]
     if suite.description:
         L += [suite.description, ""]
@@ -466,10 +460,7 @@ def render(suite: Suite, data: dict, figures: list[str]) -> str:
                      f"{_f(s['upright_time_median'])} s ({s['upright_flights']}) | "
                      f"{_f(s['tracking_rms_median'])} m | "
                      f"{_f(100 * s['saturation_share'], '.1f')} % | {fails} |")
-    if figures:
-        L += ["", "## Figures", ""]
-        for name in figures:
-            L += [f"![{name}](figures/{name})", ""]
+    L += figures_section(figures)
     L += ["## Reading the results", "", "```python", "import pandas as pd",
           "df = pd.read_parquet(\"results.parquet\")   # every part, the column `part` first",
           "df.groupby([\"part\", \"variant_label\"]).success.mean()", "```", ""]
